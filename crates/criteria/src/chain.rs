@@ -369,8 +369,18 @@ fn run_task(p: &Passes, task: &Task, record: &Record, q_eps: &[f64]) -> Result<T
     Ok(TaskResult { axles, signals })
 }
 
-/// Runs the chain over the whole record.
-pub(crate) fn run_chain(cx: &ChainInputs, cp: &ChainPlan) -> Result<ChainResult> {
+/// A chain ready to run: its filter, the wheels' jobs, its window grids
+/// and its tasks.
+struct Prepared<'a> {
+    cp: &'a ChainPlan,
+    filter: Option<FilterUsed>,
+    jobs: Vec<WheelJob>,
+    kernel_grids: Vec<(&'a WindowGrid, &'a [f64])>,
+    signal_grids: Vec<(&'a WindowGrid, &'a [f64])>,
+    tasks: Vec<Task>,
+}
+
+fn prepare<'a>(cx: &ChainInputs<'a>, cp: &'a ChainPlan) -> Result<Prepared<'a>> {
     let record = cx.record;
     let filter = match cp.filter {
         Some(spec) => {
@@ -403,30 +413,94 @@ pub(crate) fn run_chain(cx: &ChainInputs, cp: &ChainPlan) -> Result<ChainResult>
             thresholds: cp.thresholds[i].clone(),
         })
         .collect();
-    let kernel_grids = grids_of(&cp.windows, cx)?;
-    let signal_grids = grids_of(&cp.signal_windows, cx)?;
-    let passes = Passes {
-        common: Common {
-            t: &record.time,
-            s: cx.s,
-            windows: &kernel_grids,
-            keep: &cp.keep,
-            keep_series: cx.series,
-        },
-        signals: SignalCommon {
-            t: &record.time,
-            s: cx.s,
-            grids: &signal_grids,
-        },
-        jobs: &jobs,
+    Ok(Prepared {
         cp,
-        sos: filter.as_ref().map(|f| &f.sos),
-    };
-    let results = tasks(record, cp)
-        .par_iter()
-        .map(|task| run_task(&passes, task, record, cx.q_eps))
+        filter,
+        jobs,
+        kernel_grids: grids_of(&cp.windows, cx)?,
+        signal_grids: grids_of(&cp.signal_windows, cx)?,
+        tasks: tasks(record, cp),
+    })
+}
+
+impl Prepared<'_> {
+    fn run(&self, cx: &ChainInputs, task: usize) -> Result<TaskResult> {
+        let record = cx.record;
+        let passes = Passes {
+            common: Common {
+                t: &record.time,
+                s: cx.s,
+                windows: &self.kernel_grids,
+                keep: &self.cp.keep,
+                keep_series: cx.series,
+            },
+            signals: SignalCommon {
+                t: &record.time,
+                s: cx.s,
+                grids: &self.signal_grids,
+            },
+            jobs: &self.jobs,
+            cp: self.cp,
+            sos: self.filter.as_ref().map(|f| &f.sos),
+        };
+        run_task(&passes, &self.tasks[task], record, cx.q_eps)
+    }
+}
+
+/// Runs every chain over the whole record. The tasks of all chains go into
+/// one queue, filtered chains first (they cost most), which the threads
+/// take from as they come free: a thread done with its share of one chain
+/// starts on the next instead of waiting for the slowest task of the chain.
+pub(crate) fn run_chains(cx: &ChainInputs, chains: &[ChainPlan]) -> Result<Vec<ChainResult>> {
+    let prepared = chains
+        .iter()
+        .map(|cp| prepare(cx, cp))
         .collect::<Result<Vec<_>>>()?;
-    Ok(assemble(cx, filter, results, cp.signals.len()))
+    let mut queue: Vec<(usize, usize)> = prepared
+        .iter()
+        .enumerate()
+        .flat_map(|(c, p)| (0..p.tasks.len()).map(move |t| (c, t)))
+        .collect();
+    // Stable: within a cost class, chain and task order.
+    queue.sort_by_key(|&(c, _)| {
+        (
+            prepared[c].filter.is_none(),
+            prepared[c].cp.signals.is_empty(),
+        )
+    });
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let threads = rayon::current_num_threads().clamp(1, queue.len().max(1));
+    let done: Vec<((usize, usize), Result<TaskResult>)> = (0..threads)
+        .into_par_iter()
+        .flat_map_iter(|_| {
+            let mut mine = Vec::new();
+            loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&(c, t)) = queue.get(k) else { break };
+                mine.push(((c, t), prepared[c].run(cx, t)));
+            }
+            mine
+        })
+        .collect();
+    let mut per_chain: Vec<Vec<(usize, TaskResult)>> =
+        prepared.iter().map(|_| Vec::new()).collect();
+    let mut done = done;
+    // In chain order, so that an error is the one the chains run one after
+    // another would report.
+    done.sort_by_key(|(k, _)| *k);
+    for ((c, t), r) in done {
+        per_chain[c].push((t, r?));
+    }
+    prepared
+        .into_iter()
+        .zip(per_chain)
+        .map(|(p, mut results)| {
+            results.sort_by_key(|(t, _)| *t);
+            let n_signals = p.cp.signals.len();
+            let results = results.into_iter().map(|(_, r)| r).collect();
+            Ok(assemble(cx, p.filter, results, n_signals))
+        })
+        .collect()
 }
 
 /// The tasks' results in record order (wheels), axle order and the chain's

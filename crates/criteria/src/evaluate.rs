@@ -17,7 +17,7 @@ use rayon::prelude::*;
 use std::borrow::Cow;
 use std::collections::BTreeMap;
 
-use crate::chain::{ChainInputs, run_chain, window_grids};
+use crate::chain::{ChainInputs, run_chains, window_grids};
 use crate::criteria_set::{CriteriaSet, Quantity};
 use crate::error::{CriteriaError, Result, SetsError};
 use crate::evaluation::{
@@ -176,11 +176,7 @@ pub fn evaluate_sets(
         known_k: &known_k,
         grids: &grids,
     };
-    let mut results = merged
-        .chains
-        .iter()
-        .map(|cp| run_chain(&inputs, cp))
-        .collect::<Result<Vec<_>>>()?;
+    let mut results = run_chains(&inputs, &merged.chains)?;
     let shares = series_shares(&plans, &merged.map, results.len());
     // Each set's view of the chains (in order: the series move to the last
     // set that needs them), then the sets judged in parallel.

@@ -79,8 +79,11 @@ pub(crate) struct StreamFilter<'a> {
     z0: Vec<[f64; LANES]>,
     z1: Vec<[f64; LANES]>,
     started: bool,
-    /// Forward outputs of samples `lo..lo + fwd.len()`.
+    /// Forward outputs of samples `lo..lo + fwd_len` in `fwd[..fwd_len]`;
+    /// the rest of `fwd` is spare room, kept so that it is not zeroed again
+    /// for every stretch.
     fwd: Vec<[f64; LANES]>,
+    fwd_len: usize,
     lo: usize,
     /// Forward outputs over the back pad, once the forward pass got there.
     tail: Vec<[f64; LANES]>,
@@ -119,6 +122,7 @@ impl<'a> StreamFilter<'a> {
             z1: vec![[0.0; LANES]; s],
             started: false,
             fwd: Vec::with_capacity(stretch + lookahead),
+            fwd_len: 0,
             lo: 0,
             tail: Vec::new(),
             out: (0..channels.len()).map(|_| vec![0.0; 1]).collect(),
@@ -154,7 +158,7 @@ impl<'a> StreamFilter<'a> {
                             self.next = b;
                             return Some((a, b, a.saturating_sub(1)));
                         }
-                        stretch_body::<$s>(self, a, b);
+                        stretch_body::<$s, false>(self, a, b);
                     })*
                     n => unreachable!("{n} sections are not streamed"),
                 }
@@ -171,13 +175,13 @@ impl<'a> StreamFilter<'a> {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 fn stretch_avx512<const S: usize>(f: &mut StreamFilter, a: usize, b: usize) {
-    stretch_body::<S>(f, a, b)
+    stretch_body::<S, true>(f, a, b)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn stretch_avx2<const S: usize>(f: &mut StreamFilter, a: usize, b: usize) {
-    stretch_body::<S>(f, a, b)
+    stretch_body::<S, false>(f, a, b)
 }
 
 /// The forward cascade over samples `lo..hi` of the channels into `out`;
@@ -251,16 +255,20 @@ fn backward<const S: usize>(
     }
 }
 
-/// Forward as far as the stretch needs, then backward over it.
+/// Forward as far as the stretch needs, then backward over it; `AVX512`
+/// takes the recursions of `filter_avx512.rs` (same numbers, transposes in
+/// registers) and is true only in [`stretch_avx512`].
 #[inline(always)]
-fn stretch_body<const S: usize>(f: &mut StreamFilter, a: usize, b: usize) {
+fn stretch_body<const S: usize, const AVX512: bool>(f: &mut StreamFilter, a: usize, b: usize) {
     let c: &[Coef; S] = f.coefs.as_slice().try_into().expect("S sections");
     let zi: &[[f64; 2]; S] = f.zi.as_slice().try_into().expect("S sections");
     let (n, pad, x) = (f.n, f.pad, f.x);
     let end = (b + f.lookahead).min(n);
     // Drop the forward outputs before `a`.
     let keep_from = a - f.lo;
-    f.fwd.drain(..keep_from.min(f.fwd.len()));
+    let dropped = keep_from.min(f.fwd_len);
+    f.fwd.copy_within(dropped..f.fwd_len, 0);
+    f.fwd_len -= dropped;
     f.lo = a;
     let mut st = State::<S> {
         z0: std::array::from_fn(|s| f.z0[s]),
@@ -276,11 +284,24 @@ fn stretch_body<const S: usize>(f: &mut StreamFilter, a: usize, b: usize) {
         }
         f.started = true;
     }
-    let from = f.lo + f.fwd.len();
+    let from = f.lo + f.fwd_len;
     let mut scratch = std::mem::take(&mut f.scratch);
-    let done = f.fwd.len();
-    f.fwd.resize(done + (end - from), [0.0; LANES]);
-    st = forward(c, st, &x, from, end, &mut f.fwd[done..]);
+    let done = f.fwd_len;
+    f.fwd_len = done + (end - from);
+    if f.fwd.len() < f.fwd_len {
+        f.fwd.resize(f.fwd_len, [0.0; LANES]);
+    }
+    st = if AVX512 {
+        // SAFETY: only `stretch_avx512` sets AVX512, after detecting AVX-512F.
+        #[cfg(target_arch = "x86_64")]
+        unsafe {
+            crate::filter_avx512::forward(c, st, &x, from, end, &mut f.fwd[done..])
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        unreachable!("AVX-512 only on x86_64")
+    } else {
+        forward(c, st, &x, from, end, &mut f.fwd[done..])
+    };
     if end == n && f.tail.is_empty() {
         let back = |j: usize| -> [f64; LANES] {
             std::array::from_fn(|l| 2.0 * x[l][n - 1] - x[l][n - 2 - j])
@@ -324,7 +345,16 @@ fn stretch_body<const S: usize>(f: &mut StreamFilter, a: usize, b: usize) {
             .or_else(|| spare.next())
             .expect("a buffer per lane")
     });
-    backward(c, st, &mut f.fwd[a - f.lo..b - f.lo], out);
+    let fwd = &mut f.fwd[a - f.lo..b - f.lo];
+    if AVX512 {
+        // SAFETY: as for the forward pass.
+        #[cfg(target_arch = "x86_64")]
+        unsafe {
+            crate::filter_avx512::backward(c, st, fwd, out)
+        }
+    } else {
+        backward(c, st, fwd, out)
+    }
     f.scratch = scratch;
 }
 
@@ -365,6 +395,55 @@ mod tests {
                 covered = b;
             }
             assert_eq!(covered, n);
+        }
+    }
+
+    /// The AVX-512 recursions (`filter_avx512.rs`) give the portable path's
+    /// numbers bit for bit, over stretches that are not whole 8-sample
+    /// groups and records that end inside one.
+    #[test]
+    fn avx512_path_is_bit_identical_to_the_portable_one() {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if !std::arch::is_x86_feature_detected!("avx512f") {
+                eprintln!("no AVX-512F on this processor: nothing to compare");
+                return;
+            }
+            let n = 200_003;
+            let xs: Vec<Vec<f64>> = (0..7).map(|k| signal(n, k)).collect();
+            let refs: Vec<&[f64]> = xs.iter().map(Vec::as_slice).collect();
+            for (order, fc) in [(4, 20.0), (5, 60.0), (8, 100.0), (1, 100.0)] {
+                let sos = butterworth_lowpass(order, fc, 5000.0).unwrap();
+                let (_, w) = plan(&sos, n).unwrap();
+                // 8 * 1024 + 5: stretches that split the 8-sample groups.
+                let p = (8 * 1024 + 5, w);
+                let mut portable = StreamFilter::new(&sos, &refs, p);
+                let mut simd = StreamFilter::new(&sos, &refs, p);
+                let mut a = 0;
+                while a < n {
+                    let b = (a + p.0).min(n);
+                    macro_rules! both {
+                        ($s:literal) => {{
+                            stretch_body::<$s, false>(&mut portable, a, b);
+                            // SAFETY: AVX-512F detected above.
+                            unsafe { stretch_avx512::<$s>(&mut simd, a, b) };
+                        }};
+                    }
+                    match sos.sections.len() {
+                        1 => both!(1),
+                        2 => both!(2),
+                        3 => both!(3),
+                        _ => both!(4),
+                    }
+                    for (x, y) in portable.out.iter().zip(&simd.out) {
+                        assert!(
+                            x.iter().zip(y).all(|(u, v)| u.to_bits() == v.to_bits()),
+                            "order {order}: stretch {a}..{b} differs"
+                        );
+                    }
+                    a = b;
+                }
+            }
         }
     }
 

@@ -190,10 +190,10 @@ impl<'a> WheelState<'a> {
     fn ratios(&mut self, ch: &Channels, a: usize, b: usize) -> Result<(f64, usize)> {
         let (y, q) = ch.range(a, b);
         let buf = &mut self.buf[..b - a];
-        if !lanes::divide_checked(y, q, buf) {
+        let Some((block_max, block_min, unloaded)) = lanes::ratios(y, q, self.q_eps, UNLOADED, buf)
+        else {
             return Err(self.non_finite(ch, a, b));
-        }
-        let (block_max, block_min, unloaded) = lanes::mask_unloaded(buf, q, self.q_eps, UNLOADED);
+        };
         if block_max > self.yq_max.0 {
             let k = buf.iter().position(|&r| r == block_max).unwrap_or(0);
             self.yq_max = (block_max, a + k);

@@ -140,11 +140,46 @@ pub(crate) fn mask_unloaded(
     (top, low, cnt.iter().sum::<f64>() as usize + rest)
 }
 
+/// The ratios of a block, `y / q`, replaced by `unloaded` where `q <= eps`
+/// ([`divide_checked`] then [`mask_unloaded`]): the largest value, the
+/// smallest `q` and the unloaded count, or `None` if an input is not finite.
+/// One fused pass (`lanes_avx512.rs`) where the processor has AVX-512.
+#[inline]
+pub(crate) fn ratios(
+    y: &[f64],
+    q: &[f64],
+    eps: f64,
+    unloaded: f64,
+    out: &mut [f64],
+) -> Option<(f64, f64, usize)> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the processor supports AVX-512F (checked above).
+        let r = unsafe { crate::lanes_avx512::ratios(y, q, eps, unloaded, out) }?;
+        return Some((r.max, r.q_min, r.unloaded));
+    }
+    if !divide_checked(y, q, out) {
+        return None;
+    }
+    Some(mask_unloaded(out, q, eps, unloaded))
+}
+
+/// [`abs_sums_portable`], in one AVX-512 pass where the processor has it.
+#[inline]
+pub(crate) fn abs_sums(l: &[f64], r: &[f64], out: &mut [f64]) -> (f64, usize) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the processor supports AVX-512F (checked above).
+        return unsafe { crate::lanes_avx512::abs_sums(l, r, out) };
+    }
+    abs_sums_portable(l, r, out)
+}
+
 /// `out = |l| + |r|` where neither is `-inf` (the kernel's unloaded mark),
 /// else `-inf`; returns the largest sum and how many samples had an unloaded
 /// side. With `-inf` on a side the sum of absolute values is `+inf`, so one
 /// comparison after the (unconditional) sum decides, and the loop vectorises.
-pub(crate) fn abs_sums(l: &[f64], r: &[f64], out: &mut [f64]) -> (f64, usize) {
+pub(crate) fn abs_sums_portable(l: &[f64], r: &[f64], out: &mut [f64]) -> (f64, usize) {
     const UNLOADED: f64 = f64::NEG_INFINITY;
     let n = out.len();
     let (l, r) = (&l[..n], &r[..n]);
