@@ -20,9 +20,14 @@
 //!
 //! # Cost
 //! Each stretch's backward pass covers `b - a + W` samples: with stretches
-//! of 64 Ki samples that is 7 % more arithmetic than the whole-record
-//! filter, in exchange for no channel-length memory at all, and for the
-//! filtered samples being read from cache by the passes that use them.
+//! of 16 Ki samples and the 20 Hz low-pass at 5 kHz that is 15 % more
+//! arithmetic than the whole-record filter, in exchange for no
+//! channel-length memory at all, and for the filtered samples being read
+//! from cache by the passes that use them. The stretch is a trade: a
+//! stretch's eight filtered channels (16 Ki x 8 x 8 bytes = 1 MiB) still
+//! fit the level-2 cache, where the passes read them; 64 Ki stretches,
+//! whose outputs spill to level 3, made `--criteria all` on the 1-hour
+//! benchmark record some 20 % slower although they filter 10 % less.
 
 use crate::filter::Sos;
 use crate::filter_bank::{Coef, LANES, State};
@@ -30,8 +35,9 @@ use crate::filter_bank::{Coef, LANES, State};
 /// Decay below which the backward pass's start no longer shows.
 const DECAY: f64 = 1e-20;
 
-/// Samples per stretch (a whole number of the passes' 1024-sample blocks).
-const STRETCH: usize = 64 * 1024;
+/// Samples per stretch (a whole number of the passes' 1024-sample blocks);
+/// at least `2 W`, so that the look-ahead never costs more than half.
+const STRETCH: usize = 16 * 1024;
 
 /// The stretch length and look-ahead `W` for `sos` on `n` samples, or
 /// `None` when the filter's slowest pole is too slow to stream it.
@@ -51,7 +57,7 @@ pub(crate) fn plan(sos: &Sos, n: usize) -> Option<(usize, usize)> {
     if w > n / 4 {
         return None;
     }
-    let stretch = STRETCH.max((4 * w).div_ceil(1024) * 1024);
+    let stretch = STRETCH.max((2 * w).div_ceil(1024) * 1024);
     Some((stretch, w))
 }
 
@@ -453,6 +459,6 @@ mod tests {
         assert!(plan(&sos, 100_000).is_none());
         assert!(plan(&sos, 100_000_000).is_some());
         let (stretch, w) = plan(&butterworth_lowpass(4, 20.0, 5000.0).unwrap(), 1 << 24).unwrap();
-        assert_eq!((stretch, w), (64 * 1024, 4789));
+        assert_eq!((stretch, w), (16 * 1024, 4789));
     }
 }

@@ -225,6 +225,48 @@ pub(crate) fn extremes(v: &[f64]) -> (f64, f64) {
         .fold((min_of(lo), max_of(hi)), |(a, b), &x| (a.min(x), b.max(x)))
 }
 
+/// `out = a + b` (or `a - b` with `negate`), and the smallest and largest
+/// result: the numerator of a two-term derived channel and its
+/// [`extremes`] in one pass, the same operations and lane order as the sum
+/// and [`extremes`] done one after the other.
+#[inline(always)]
+pub(crate) fn sum2_extremes(a: &[f64], b: &[f64], negate: bool, out: &mut [f64]) -> (f64, f64) {
+    if negate {
+        map_extremes(out, |i| a[i] - b[i])
+    } else {
+        map_extremes(out, |i| a[i] + b[i])
+    }
+}
+
+/// `out = x` and its [`extremes`], in one pass.
+#[inline(always)]
+pub(crate) fn copy_extremes(x: &[f64], out: &mut [f64]) -> (f64, f64) {
+    map_extremes(out, |i| x[i])
+}
+
+/// `out[i] = f(i)` and the extremes of `out`, lane by lane as [`extremes`].
+#[inline(always)]
+fn map_extremes(out: &mut [f64], f: impl Fn(usize) -> f64) -> (f64, f64) {
+    let n = out.len();
+    let (mut lo, mut hi) = ([f64::INFINITY; LANES], [f64::NEG_INFINITY; LANES]);
+    let whole = n / LANES * LANES;
+    for i0 in (0..whole).step_by(LANES) {
+        for l in 0..LANES {
+            let v = f(i0 + l);
+            out[i0 + l] = v;
+            lo[l] = if v < lo[l] { v } else { lo[l] };
+            hi[l] = if v > hi[l] { v } else { hi[l] };
+        }
+    }
+    let (mut low, mut top) = (min_of(lo), max_of(hi));
+    for (i, o) in out.iter_mut().enumerate().skip(whole) {
+        *o = f(i);
+        low = low.min(*o);
+        top = top.max(*o);
+    }
+    (low, top)
+}
+
 /// `out = num / den` where `den > eps`, else `-inf` (the unloaded mark);
 /// returns the smallest and largest loaded value and how many samples were
 /// unloaded. Branch-free, so that the loop vectorises.

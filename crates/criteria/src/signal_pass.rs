@@ -172,6 +172,29 @@ impl<'a> SignalState<'a> {
         let m = b - a;
         let (num, den, val) = (&mut self.num[..m], &mut self.den[..m], &mut self.val[..m]);
         let offset = self.plan.signal.offset;
+        let input = |&(k, lateral, _): &(usize, bool, f64)| {
+            let (y, q) = chs[k].range(a, b);
+            if lateral { y } else { q }
+        };
+        // The common numerators (a force, a sum or difference of two) with
+        // their extremes in one pass, for a constant denominator.
+        if self.den_q.is_empty() && offset == 0.0 {
+            let fused = match self.terms.as_slice() {
+                [t] if t.2 == 1.0 => Some(crate::lanes::copy_extremes(input(t), num)),
+                [t, u] if t.2 == 1.0 && u.2.abs() == 1.0 => Some(crate::lanes::sum2_extremes(
+                    input(t),
+                    input(u),
+                    u.2 < 0.0,
+                    num,
+                )),
+                _ => None,
+            };
+            if let Some((lo, hi)) = fused {
+                let d = self.constant;
+                self.divided = false;
+                return (lo / d, hi / d, 0);
+            }
+        }
         for (j, &(k, lateral, c)) in self.terms.iter().enumerate() {
             let (y, q) = chs[k].range(a, b);
             let x = if lateral { y } else { q };
