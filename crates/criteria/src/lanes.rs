@@ -232,35 +232,103 @@ pub(crate) fn extremes(v: &[f64]) -> (f64, f64) {
 #[inline(always)]
 pub(crate) fn sum2_extremes(a: &[f64], b: &[f64], negate: bool, out: &mut [f64]) -> (f64, f64) {
     if negate {
-        map_extremes(out, |i| a[i] - b[i])
+        zip_extremes(a, b, out, |x, y| x - y)
     } else {
-        map_extremes(out, |i| a[i] + b[i])
+        zip_extremes(a, b, out, |x, y| x + y)
     }
 }
 
 /// `out = x` and its [`extremes`], in one pass.
 #[inline(always)]
 pub(crate) fn copy_extremes(x: &[f64], out: &mut [f64]) -> (f64, f64) {
-    map_extremes(out, |i| x[i])
+    zip_extremes(x, x, out, |x, _| x)
 }
 
-/// `out[i] = f(i)` and the extremes of `out`, lane by lane as [`extremes`].
+/// `out = offset + c x` and its [`extremes`], in one pass.
 #[inline(always)]
-fn map_extremes(out: &mut [f64], f: impl Fn(usize) -> f64) -> (f64, f64) {
+pub(crate) fn affine_extremes(x: &[f64], offset: f64, c: f64, out: &mut [f64]) -> (f64, f64) {
+    zip_extremes(x, x, out, |x, _| offset + c * x)
+}
+
+/// [`masked_ratio`] of `(a1 + a2) / (b1 + b2)`, writing the sums to `num`
+/// and `den` as well, in one pass (the truck-side L/V of a two-axle bogie).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn masked_ratio_of_sums(
+    (a1, a2): (&[f64], &[f64]),
+    (b1, b2): (&[f64], &[f64]),
+    eps: f64,
+    num: &mut [f64],
+    den: &mut [f64],
+    out: &mut [f64],
+) -> (f64, f64, usize) {
+    const UNLOADED: f64 = f64::NEG_INFINITY;
     let n = out.len();
-    let (mut lo, mut hi) = ([f64::INFINITY; LANES], [f64::NEG_INFINITY; LANES]);
+    let (a1, a2, b1, b2) = (&a1[..n], &a2[..n], &b1[..n], &b2[..n]);
+    let (num, den) = (&mut num[..n], &mut den[..n]);
+    let (mut lo, mut hi, mut cnt) = ([f64::INFINITY; LANES], [UNLOADED; LANES], [0.0; LANES]);
     let whole = n / LANES * LANES;
     for i0 in (0..whole).step_by(LANES) {
+        let (a1c, a2c): (&[f64; LANES], &[f64; LANES]) = (
+            a1[i0..i0 + LANES].try_into().expect("a chunk"),
+            a2[i0..i0 + LANES].try_into().expect("a chunk"),
+        );
+        let (b1c, b2c): (&[f64; LANES], &[f64; LANES]) = (
+            b1[i0..i0 + LANES].try_into().expect("a chunk"),
+            b2[i0..i0 + LANES].try_into().expect("a chunk"),
+        );
         for l in 0..LANES {
-            let v = f(i0 + l);
+            let (nv, dv) = (a1c[l] + a2c[l], b1c[l] + b2c[l]);
+            num[i0 + l] = nv;
+            den[i0 + l] = dv;
+            let r = nv / dv;
+            let loaded = dv > eps;
+            let v = if loaded { r } else { UNLOADED };
+            let w = if loaded { r } else { f64::INFINITY };
             out[i0 + l] = v;
+            hi[l] = if v > hi[l] { v } else { hi[l] };
+            lo[l] = if w < lo[l] { w } else { lo[l] };
+            cnt[l] += if loaded { 0.0 } else { 1.0 };
+        }
+    }
+    let (mut low, mut top, mut rest) = (min_of(lo), max_of(hi), 0usize);
+    for i in whole..n {
+        let (nv, dv) = (a1[i] + a2[i], b1[i] + b2[i]);
+        num[i] = nv;
+        den[i] = dv;
+        if dv > eps {
+            out[i] = nv / dv;
+            low = low.min(out[i]);
+            top = top.max(out[i]);
+        } else {
+            out[i] = UNLOADED;
+            rest += 1;
+        }
+    }
+    (low, top, cnt.iter().sum::<f64>() as usize + rest)
+}
+
+/// `out = f(a, b)` element by element and the extremes of `out`, lane by
+/// lane as [`extremes`]; chunked, so that the loop has no bounds checks and
+/// vectorises.
+#[inline(always)]
+fn zip_extremes(a: &[f64], b: &[f64], out: &mut [f64], f: impl Fn(f64, f64) -> f64) -> (f64, f64) {
+    let n = out.len();
+    let (a, b) = (&a[..n], &b[..n]);
+    let (mut lo, mut hi) = ([f64::INFINITY; LANES], [f64::NEG_INFINITY; LANES]);
+    let ((ac, ar), (bc, br)) = (a.as_chunks::<LANES>(), b.as_chunks::<LANES>());
+    let (oc, or) = out.as_chunks_mut::<LANES>();
+    for ((ac, bc), oc) in ac.iter().zip(bc).zip(oc) {
+        for l in 0..LANES {
+            let v = f(ac[l], bc[l]);
+            oc[l] = v;
             lo[l] = if v < lo[l] { v } else { lo[l] };
             hi[l] = if v > hi[l] { v } else { hi[l] };
         }
     }
     let (mut low, mut top) = (min_of(lo), max_of(hi));
-    for (i, o) in out.iter_mut().enumerate().skip(whole) {
-        *o = f(i);
+    for ((&x, &y), o) in ar.iter().zip(br).zip(or) {
+        *o = f(x, y);
         low = low.min(*o);
         top = top.max(*o);
     }
@@ -347,6 +415,65 @@ mod tests {
         assert!(!all_finite(&bad));
         bad[33] = f64::NAN;
         assert!(!all_finite(&bad));
+    }
+
+    /// The one-pass numerators of derived channels give the numbers of the
+    /// passes they fuse, bit for bit, also where the denominator is unloaded.
+    #[test]
+    fn fused_numerators_equal_the_separate_passes() {
+        for n in [1, 3, 4, 5, 1023, 1024] {
+            let a: Vec<f64> = (0..n)
+                .map(|i| ((i * 7919) % 211) as f64 * 0.37 - 40.0)
+                .collect();
+            let b: Vec<f64> = (0..n)
+                .map(|i| ((i * 104729) % 97) as f64 * 1.1 - 50.0)
+                .collect();
+            let q1: Vec<f64> = (0..n)
+                .map(|i| {
+                    if i % 9 == 4 {
+                        0.0
+                    } else {
+                        30.0 + (i % 7) as f64
+                    }
+                })
+                .collect();
+            let q2: Vec<f64> = (0..n)
+                .map(|i| {
+                    if i % 9 == 4 {
+                        0.5
+                    } else {
+                        20.0 + (i % 5) as f64
+                    }
+                })
+                .collect();
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            let mut out = vec![0.0; n];
+            for negate in [false, true] {
+                let want: Vec<f64> = a
+                    .iter()
+                    .zip(&b)
+                    .map(|(x, y)| if negate { x - y } else { x + y })
+                    .collect();
+                let ext = sum2_extremes(&a, &b, negate, &mut out);
+                assert_eq!((bits(&out), ext), (bits(&want), extremes(&want)), "n = {n}");
+            }
+            let want: Vec<f64> = a.iter().map(|x| 7.5 + -1.0 * x).collect();
+            let ext = affine_extremes(&a, 7.5, -1.0, &mut out);
+            assert_eq!((bits(&out), ext), (bits(&want), extremes(&want)));
+            let ext = copy_extremes(&a, &mut out);
+            assert_eq!((bits(&out), ext), (bits(&a), extremes(&a)));
+            let num: Vec<f64> = a.iter().zip(&b).map(|(x, y)| x + y).collect();
+            let den: Vec<f64> = q1.iter().zip(&q2).map(|(x, y)| x + y).collect();
+            let mut want = vec![0.0; n];
+            let r = masked_ratio(&num, &den, 1.0, &mut want);
+            let (mut fnum, mut fden) = (vec![0.0; n], vec![0.0; n]);
+            let f = masked_ratio_of_sums((&a, &b), (&q1, &q2), 1.0, &mut fnum, &mut fden, &mut out);
+            assert_eq!(f, r, "n = {n}");
+            assert_eq!(
+                (bits(&fnum), bits(&fden), bits(&out)),
+                (bits(&num), bits(&den), bits(&want))
+            );
+        }
     }
 
     #[test]

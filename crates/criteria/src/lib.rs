@@ -43,6 +43,7 @@
 //! 4.2.2 (3)).
 
 mod chain;
+mod chain_task;
 pub mod convention;
 pub mod criteria_set;
 pub mod duration;

@@ -176,17 +176,18 @@ impl<'a> SignalState<'a> {
             let (y, q) = chs[k].range(a, b);
             if lateral { y } else { q }
         };
-        // The common numerators (a force, a sum or difference of two) with
-        // their extremes in one pass, for a constant denominator.
-        if self.den_q.is_empty() && offset == 0.0 {
+        // The common numerators (a force or load, an affine function of one,
+        // a sum or difference of two) with their extremes in one pass, for a
+        // constant denominator; the same operations as the loop below.
+        if self.den_q.is_empty() {
             let fused = match self.terms.as_slice() {
-                [t] if t.2 == 1.0 => Some(crate::lanes::copy_extremes(input(t), num)),
-                [t, u] if t.2 == 1.0 && u.2.abs() == 1.0 => Some(crate::lanes::sum2_extremes(
-                    input(t),
-                    input(u),
-                    u.2 < 0.0,
-                    num,
-                )),
+                [t] if t.2 == 1.0 && offset == 0.0 => {
+                    Some(crate::lanes::copy_extremes(input(t), num))
+                }
+                [t] => Some(crate::lanes::affine_extremes(input(t), offset, t.2, num)),
+                [t, u] if offset == 0.0 && t.2 == 1.0 && u.2.abs() == 1.0 => Some(
+                    crate::lanes::sum2_extremes(input(t), input(u), u.2 < 0.0, num),
+                ),
                 _ => None,
             };
             if let Some((lo, hi)) = fused {
@@ -194,6 +195,22 @@ impl<'a> SignalState<'a> {
                 self.divided = false;
                 return (lo / d, hi / d, 0);
             }
+        }
+        // The truck-side L/V of a two-axle bogie: sums and ratio in one pass.
+        if let ([t, u], &[k1, k2]) = (self.terms.as_slice(), self.den_q.as_slice())
+            && offset == 0.0
+            && t.2 == 1.0
+            && u.2 == 1.0
+        {
+            self.divided = true;
+            return crate::lanes::masked_ratio_of_sums(
+                (input(t), input(u)),
+                (chs[k1].range(a, b).1, chs[k2].range(a, b).1),
+                self.eps,
+                num,
+                den,
+                val,
+            );
         }
         for (j, &(k, lateral, c)) in self.terms.iter().enumerate() {
             let (y, q) = chs[k].range(a, b);
@@ -229,8 +246,13 @@ impl<'a> SignalState<'a> {
     fn divide(&mut self, m: usize) {
         if !self.divided {
             let d = self.constant;
-            for (v, n) in self.val[..m].iter_mut().zip(&self.num[..m]) {
-                *v = n / d;
+            if d == 1.0 {
+                // x / 1 is x, exactly (a track shift force).
+                self.val[..m].copy_from_slice(&self.num[..m]);
+            } else {
+                for (v, n) in self.val[..m].iter_mut().zip(&self.num[..m]) {
+                    *v = n / d;
+                }
             }
             self.divided = true;
         }
