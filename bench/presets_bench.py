@@ -4,7 +4,8 @@ JNR inverse-time) against the single `rtri-dynamic` set, on the 1-hour,
 8-wheel, 5 kHz record of issue #2 (`bench-data/hour.parquet`).
 
 Run it through `scripts/bench-presets`. Each run is a fresh process; runs of
-the two commands alternate so that machine noise hits both alike; the table
+the two commands are counterbalanced (A B B A ...) so that machine noise and
+order effects hit both alike; the table
 gives medians of the wall time (what the user waits for, read included) and
 of the evaluation phase alone (`--timings`), and their ratios. The target is
 all / rtri-dynamic < 3 on the wall time. A section table (`--sections`) puts
@@ -54,7 +55,7 @@ def run(record, criteria, out, sections):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--record", default=str(ROOT / "bench-data" / "hour.parquet"))
-    ap.add_argument("--reps", type=int, default=5)
+    ap.add_argument("--reps", type=int, default=6)
     args = ap.parse_args()
     record = Path(args.record)
     if not record.exists():
@@ -65,8 +66,13 @@ def main():
         sections = Path(tmp) / "sections.csv"
         sections_table(sections, 20.0 * 3600 + 1000)  # synth --benchmark: 1 h at 20 m/s
         run(record, "rtri-dynamic", Path(tmp) / "warm", sections)  # page cache
+        # Counterbalanced (A B B A A B ...): each command follows the other
+        # as often as itself. On this project's VM a read right after the
+        # other command's run is reproducibly faster or slower (the kernel's
+        # handling of the memory the previous process freed), and plain
+        # alternation put that bias on one command only.
         for i in range(args.reps):
-            for s in sets:
+            for s in (sets if i % 2 == 0 else sets[::-1]):
                 times[s].append(run(record, s, Path(tmp) / f"{s}-{i}", sections))
                 print(f"rep {i + 1} {s}: wall {times[s][-1][0]:.2f} s", file=sys.stderr)
     med = {s: [statistics.median(t[k] for t in times[s]) for k in range(3)] for s in sets}

@@ -265,7 +265,8 @@ pub(crate) fn run_chains(cx: &ChainInputs, chains: &[ChainPlan]) -> Result<Vec<C
                 .collect();
             run_group(&parts, cx.record, cx.q_eps)
         })
-        .collect::<Result<Vec<_>>>()?;
+        .collect::<Result<Vec<_>>>()
+        .map_err(|e| at_input(e, cx.record))?;
     let mut per_chain: Vec<Vec<TaskResult>> = prepared.iter().map(|_| Vec::new()).collect();
     for group in done {
         for (c, r) in group.into_iter().enumerate() {
@@ -280,6 +281,35 @@ pub(crate) fn run_chains(cx: &ChainInputs, chains: &[ChainPlan]) -> Result<Vec<C
             assemble(cx, p.filter, results, n_signals)
         })
         .collect())
+}
+
+/// A non-finite value met by a chain, reported where it is in the input:
+/// a filtered chain meets it first at a filtered sample before it (the
+/// zero-phase filter's backward pass carries it back), which is not where
+/// the record is wrong. The earliest non-finite input sample (the first
+/// wheel in record order, Y before Q, on a tie) replaces it.
+fn at_input(e: CriteriaError, record: &Record) -> CriteriaError {
+    if !matches!(e, CriteriaError::NonFinite { .. }) {
+        return e;
+    }
+    let first = record
+        .wheels
+        .iter()
+        .flat_map(|w| [(w, "Y", &w.y), (w, "Q", &w.q)])
+        .filter_map(|(w, channel, v)| {
+            let index = v.iter().position(|x| !x.is_finite())?;
+            Some((index, w.id, channel, v[index]))
+        })
+        .min_by_key(|&(index, ..)| index);
+    match first {
+        Some((index, wheel, channel, value)) => CriteriaError::NonFinite {
+            wheel: Some(wheel),
+            channel,
+            index,
+            value,
+        },
+        None => e,
+    }
 }
 
 /// The tasks' results in record order (wheels), axle order and the chain's

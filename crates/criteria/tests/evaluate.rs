@@ -261,3 +261,28 @@ fn events_carry_their_limit_and_position() {
     assert_eq!(e.config.position, PositionSource::DistanceChannel);
     assert!((e.wheels()[0].t0_s().unwrap() - 0.03).abs() < 1e-9);
 }
+
+/// A non-finite input is reported at its own sample also when a filtered
+/// chain meets it first: the zero-phase filter spreads it over the samples
+/// before it (the backward pass), whose filtered values are not the input's
+/// fault.
+#[test]
+fn a_non_finite_input_is_named_at_its_sample_through_a_filter() {
+    let n = 20_000;
+    let mut rec = record(
+        time_base(n, 1000.0),
+        Position::Speed(vec![20.0; n]),
+        vec![
+            wheel(1, Side::Left, vec![0.3 * Q0; n], vec![Q0; n], Q0),
+            wheel(1, Side::Right, vec![0.4 * Q0; n], vec![Q0; n], Q0),
+        ],
+    );
+    rec.wheels[1].q[15_000] = f64::INFINITY;
+    let want = "wheel 1R: channel Q, sample 15000: value inf is not a finite number";
+    let aar = CriteriaSet::builtin("aar-chapter11").unwrap();
+    let rtri = CriteriaSet::builtin("rtri-dynamic").unwrap();
+    for sets in [vec![aar.clone()], vec![aar, rtri]] {
+        let err = derail_criteria::evaluate_sets(&rec, &sets, &EvalConfig::default()).unwrap_err();
+        assert_eq!(err.error.to_string(), want);
+    }
+}
