@@ -7,9 +7,7 @@ mod common;
 
 use common::standards::*;
 use common::standards_records::*;
-use derail_criteria::{
-    CriteriaSet, EvalConfig, Evaluation, Position, Subject, TrackSection, evaluate,
-};
+use derail_criteria::{CriteriaSet, EvalConfig, Evaluation, Position, Subject, evaluate};
 
 #[test]
 fn en_99_85_percentile_of_the_2m_mean_just_above_0_8_fails_just_below_passes() {
@@ -153,19 +151,7 @@ fn en_zones_follow_the_curve_radius() {
         (400.0, 500.0, Some(-300.0)),
         (500.0, 600.0, Some(200.0)),
     ];
-    let config = EvalConfig {
-        sections: Some(
-            table
-                .iter()
-                .map(|&(start_m, end_m, radius_m)| TrackSection {
-                    start_m,
-                    end_m,
-                    radius_m,
-                })
-                .collect(),
-        ),
-        ..EvalConfig::default()
-    };
+    let config = sections_config(&table);
     let by_table = evaluate(&untracked, &builtin("en14363"), &config).unwrap();
     let rounded = |e: &Evaluation| -> Vec<(String, String, Option<String>, bool, i64)> {
         outcome(e)

@@ -9,9 +9,7 @@ mod common;
 
 use common::standards::*;
 use common::standards_records::*;
-use derail_criteria::{
-    CriteriaSet, EvalConfig, Position, Record, TrackSection, evaluate, evaluate_sets,
-};
+use derail_criteria::{CriteriaSet, EvalConfig, Position, Record, evaluate, evaluate_sets};
 
 const FS: f64 = 1000.0;
 const V: f64 = 20.0;
@@ -39,24 +37,8 @@ fn one_axle(secs: f64, yq_l: impl Fn(f64) -> f64, q_l: impl Fn(f64) -> f64) -> R
     r
 }
 
-/// A section table from `(start, end, radius)` rows [m] (`None`: tangent).
-fn sections(rows: &[(f64, f64, Option<f64>)]) -> EvalConfig {
-    EvalConfig {
-        sections: Some(
-            rows.iter()
-                .map(|&(start_m, end_m, radius_m)| TrackSection {
-                    start_m,
-                    end_m,
-                    radius_m,
-                })
-                .collect(),
-        ),
-        ..EvalConfig::default()
-    }
-}
-
 fn tangent(len_m: f64) -> EvalConfig {
-    sections(&[(0.0, len_m, None)])
+    sections_config(&[(0.0, len_m, None)])
 }
 
 #[test]
@@ -145,7 +127,7 @@ fn the_one_dimensional_method_keeps_the_tails_of_sum_y_apart() {
         flanged(1, R, yr, vec![Q0; n], Q0, 60.0),
     ];
     let rec = at_speed(n, FS, V, wheels);
-    let cfg = sections(&[(0.0, 200.0, None), (200.0, 400.0, None)]);
+    let cfg = sections_config(&[(0.0, 200.0, None), (200.0, 400.0, None)]);
     let e = evaluate(&rec, &builtin("en14363"), &cfg).unwrap();
     let v = find(
         &e,
@@ -168,7 +150,7 @@ fn one_section_holding_windows_skips_the_one_dimensional_method() {
     // Two tangent sections, the second only 0.3 m long: no 0.5 m-step
     // window centre lies in it, so only one section has values.
     let rec = one_axle(12.0, |_| 0.3, |_| Q0);
-    let cfg = sections(&[(0.0, 200.0, None), (200.1, 200.4, None)]);
+    let cfg = sections_config(&[(0.0, 200.0, None), (200.1, 200.4, None)]);
     let sets = [
         builtin("en14363"),
         CriteriaSet::builtin("rtri-dynamic").unwrap(),
@@ -209,7 +191,7 @@ fn a_stretch_in_none_of_a_criterions_zones_is_reported_not_judged() {
     // 150 m of R 200 m, below GB/T's Q/P bands: Y/Q 1.0 there is judged by
     // no Q/P limit, and the set says so.
     let rec = one_axle(20.0, |t| if t * V > 250.0 { 1.0 } else { 0.3 }, |_| Q0);
-    let cfg = sections(&[(0.0, 250.0, None), (250.0, 400.0, Some(200.0))]);
+    let cfg = sections_config(&[(0.0, 250.0, None), (250.0, 400.0, Some(200.0))]);
     let e = evaluate(&rec, &builtin("gbt5599"), &cfg).unwrap();
     let why = e
         .skipped

@@ -14,7 +14,9 @@
 
 use super::knots;
 use super::standards::{at_speed, aux, flanged, trapezoid};
-use derail_criteria::{CriteriaSet, EvalConfig, Evaluation, Position, Record, Side, evaluate};
+use derail_criteria::{
+    CriteriaSet, EvalConfig, Evaluation, Position, Record, Side, TrackSection, evaluate,
+};
 
 pub const Q0: f64 = 50e3;
 pub const L: Side = Side::Left;
@@ -209,5 +211,21 @@ pub fn jnr_record() -> Record {
         position: Position::None,
         wheels,
         aux: Vec::new(),
+    }
+}
+
+/// A section table from `(start, end, radius)` rows [m] (`None`: tangent).
+pub fn sections_config(rows: &[(f64, f64, Option<f64>)]) -> EvalConfig {
+    EvalConfig {
+        sections: Some(
+            rows.iter()
+                .map(|&(start_m, end_m, radius_m)| TrackSection {
+                    start_m,
+                    end_m,
+                    radius_m,
+                })
+                .collect(),
+        ),
+        ..EvalConfig::default()
     }
 }
