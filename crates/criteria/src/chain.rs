@@ -16,7 +16,7 @@
 
 use rayon::prelude::*;
 
-use crate::chain_task::{Passes, Task, TaskResult, axle_jobs, run_group};
+use crate::chain_task::{Passes, Task, TaskResult, run_group};
 use crate::error::{CriteriaError, Result};
 use crate::evaluation::{AxleResult, ChainResult, FilterUsed, Unbalance, WheelResult};
 use crate::kernel::{AxleSums, Common, WheelJob};
@@ -165,7 +165,8 @@ fn tasks(record: &Record, chains: &[ChainPlan]) -> Vec<Vec<Task>> {
         .collect()
 }
 
-/// A chain ready to run: its filter, the wheels' jobs and its window grids.
+/// A chain ready to run: its filter, the wheels' jobs (in axle and side
+/// order) and its window grids.
 struct Prepared<'a> {
     cp: &'a ChainPlan,
     filter: Option<FilterUsed>,
@@ -196,7 +197,7 @@ fn prepare<'a>(cx: &ChainInputs<'a>, cp: &'a ChainPlan) -> Result<Prepared<'a>> 
         }
         None => None,
     };
-    let jobs: Vec<WheelJob> = record
+    let mut jobs: Vec<WheelJob> = record
         .wheels
         .iter()
         .enumerate()
@@ -207,6 +208,8 @@ fn prepare<'a>(cx: &ChainInputs<'a>, cp: &'a ChainPlan) -> Result<Prepared<'a>> 
             thresholds: cp.thresholds[i].clone(),
         })
         .collect();
+    // In axle and side order: each axle's wheels are then one slice.
+    jobs.sort_by_key(|j| (j.id.axle, j.id.side));
     Ok(Prepared {
         cp,
         filter,
@@ -249,19 +252,13 @@ pub(crate) fn run_chains(cx: &ChainInputs, chains: &[ChainPlan]) -> Result<Vec<C
     let passes: Vec<Passes> = prepared.iter().map(|p| p.passes(cx)).collect();
     let tasks = tasks(cx.record, chains);
     let groups = tasks.first().map_or(0, Vec::len);
-    let jobs: Vec<Vec<Vec<Vec<WheelJob>>>> = passes
-        .iter()
-        .zip(&tasks)
-        .map(|(p, ts)| ts.iter().map(|t| axle_jobs(p, t)).collect())
-        .collect();
     let done = (0..groups)
         .into_par_iter()
         .map(|g| {
-            let parts: Vec<(&Passes, &Task, &[Vec<WheelJob>])> = passes
+            let parts: Vec<(&Passes, &Task)> = passes
                 .iter()
                 .zip(&tasks)
-                .zip(&jobs)
-                .map(|((p, ts), js)| (p, &ts[g], js[g].as_slice()))
+                .map(|(p, ts)| (p, &ts[g]))
                 .collect();
             run_group(&parts, cx.record, cx.q_eps)
         })

@@ -151,23 +151,20 @@ impl<'a> Source<'a> {
     }
 }
 
-/// One task's jobs in one chain: its axles' wheels, in side order.
-pub(crate) fn axle_jobs(p: &Passes, task: &Task) -> Vec<Vec<WheelJob>> {
-    task.axles
-        .iter()
-        .map(|&a| {
-            let mut g: Vec<WheelJob> = p.jobs.iter().filter(|j| j.id.axle == a).cloned().collect();
-            g.sort_by_key(|j| j.id.side);
-            g
-        })
-        .collect()
+/// The jobs of `axle`'s wheels, in side order: a slice of the chain's jobs,
+/// which are in axle and side order.
+fn axle_jobs(jobs: &[WheelJob], axle: u32) -> &[WheelJob] {
+    let from = jobs.partition_point(|j| j.id.axle < axle);
+    let to = jobs.partition_point(|j| j.id.axle <= axle);
+    &jobs[from..to]
 }
 
 /// One task in one chain, between stretches.
 struct TaskRun<'a> {
     p: &'a Passes<'a>,
     task: &'a Task,
-    axle_jobs: &'a [Vec<WheelJob>],
+    /// Each axle's wheels' jobs, in side order.
+    axle_jobs: Vec<&'a [WheelJob]>,
     /// Each axle's wheels as indices into the task's channels.
     local: Vec<Vec<usize>>,
     eps: Vec<f64>,
@@ -180,13 +177,9 @@ struct TaskRun<'a> {
 }
 
 impl<'a> TaskRun<'a> {
-    fn new(
-        p: &'a Passes<'a>,
-        task: &'a Task,
-        axle_jobs: &'a [Vec<WheelJob>],
-        record: &'a Record,
-        q_eps: &[f64],
-    ) -> Result<Self> {
+    fn new(p: &'a Passes<'a>, task: &'a Task, record: &'a Record, q_eps: &[f64]) -> Result<Self> {
+        let axle_jobs: Vec<&[WheelJob]> =
+            task.axles.iter().map(|&a| axle_jobs(p.jobs, a)).collect();
         let local = axle_jobs
             .iter()
             .map(|g| {
@@ -221,14 +214,15 @@ impl<'a> TaskRun<'a> {
             self.done = true;
             return Ok(());
         };
-        let (p, task, jobs) = (self.p, self.task, self.axle_jobs);
+        let (p, task) = (self.p, self.task);
         let pick = |ix: &[usize]| -> Vec<Channels> { ix.iter().map(|&k| chs[k]).collect() };
         let axle_chs: Vec<Vec<Channels>> = self.local.iter().map(|ix| pick(ix)).collect();
         if a == 0 {
-            self.axles = jobs
+            self.axles = self
+                .axle_jobs
                 .iter()
                 .zip(&axle_chs)
-                .map(|(g, ch)| AxleTask::new(g, &p.common, ch))
+                .map(|(&g, ch)| AxleTask::new(g, &p.common, ch))
                 .collect();
             self.signals = task
                 .signals
@@ -284,16 +278,16 @@ impl<'a> TaskRun<'a> {
 }
 
 /// One task (the same axles) through every chain, `parts[c]` being chain
-/// `c`'s passes, its task and the task's jobs there; the results in chain
-/// order. The chain that is furthest behind always takes the next stretch.
+/// `c`'s passes and its task; the results in chain order. The chain that is
+/// furthest behind always takes the next stretch.
 pub(crate) fn run_group(
-    parts: &[(&Passes, &Task, &[Vec<WheelJob>])],
+    parts: &[(&Passes, &Task)],
     record: &Record,
     q_eps: &[f64],
 ) -> Result<Vec<TaskResult>> {
     let mut runs = parts
         .iter()
-        .map(|&(p, task, jobs)| TaskRun::new(p, task, jobs, record, q_eps))
+        .map(|&(p, task)| TaskRun::new(p, task, record, q_eps))
         .collect::<Result<Vec<_>>>()?;
     while let Some(run) = runs.iter_mut().filter(|r| !r.done).min_by_key(|r| r.pos) {
         run.step()?;

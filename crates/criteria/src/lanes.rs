@@ -155,8 +155,7 @@ pub(crate) fn ratios(
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
         // SAFETY: the processor supports AVX-512F (checked above).
-        let r = unsafe { crate::lanes_avx512::ratios(y, q, eps, unloaded, out) }?;
-        return Some((r.max, r.q_min, r.unloaded));
+        return unsafe { crate::lanes_avx512::ratios(y, q, eps, unloaded, out) };
     }
     if !divide_checked(y, q, out) {
         return None;
@@ -253,7 +252,6 @@ pub(crate) fn affine_extremes(x: &[f64], offset: f64, c: f64, out: &mut [f64]) -
 /// [`masked_ratio`] of `(a1 + a2) / (b1 + b2)`, writing the sums to `num`
 /// and `den` as well, in one pass (the truck-side L/V of a two-axle bogie).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn masked_ratio_of_sums(
     (a1, a2): (&[f64], &[f64]),
     (b1, b2): (&[f64], &[f64]),

@@ -20,17 +20,9 @@
 
 use std::arch::x86_64::*;
 
-/// What [`ratios`] found in a block: the largest value after masking, the
-/// smallest Q, and how many samples were unloaded.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct BlockRatios {
-    pub max: f64,
-    pub q_min: f64,
-    pub unloaded: usize,
-}
-
 /// `out = y / q`, replaced by `unloaded` where `q <= eps`, as
-/// [`crate::lanes::divide_checked`] then [`crate::lanes::mask_unloaded`];
+/// [`crate::lanes::divide_checked`] then [`crate::lanes::mask_unloaded`]:
+/// the largest value after masking, the smallest Q and the unloaded count;
 /// `None` if any input is not finite (`x * 0` is NaN exactly for infinities
 /// and NaN).
 #[target_feature(enable = "avx512f")]
@@ -40,7 +32,7 @@ pub(crate) fn ratios(
     eps: f64,
     unloaded: f64,
     out: &mut [f64],
-) -> Option<BlockRatios> {
+) -> Option<(f64, f64, usize)> {
     let n = out.len();
     let (y, q) = (&y[..n], &q[..n]);
     let zero = _mm512_setzero_pd();
@@ -84,11 +76,7 @@ pub(crate) fn ratios(
         top = if v > top { v } else { top };
         low = if q[i] < low { q[i] } else { low };
     }
-    (!(fin + rest).is_nan()).then_some(BlockRatios {
-        max: top,
-        q_min: low,
-        unloaded: count as usize,
-    })
+    (!(fin + rest).is_nan()).then_some((top, low, count as usize))
 }
 
 /// `out = |l| + |r|` where neither is `-inf`, else `-inf`, as
@@ -161,19 +149,10 @@ mod tests {
             let (y, q) = block(n);
             let (mut want, mut got) = (vec![0.0; n], vec![0.0; n]);
             assert!(lanes::divide_checked(&y, &q, &mut want));
-            let (max, q_min, unloaded) =
-                lanes::mask_unloaded(&mut want, &q, 0.5, f64::NEG_INFINITY);
+            let masked = lanes::mask_unloaded(&mut want, &q, 0.5, f64::NEG_INFINITY);
             // SAFETY: AVX-512F detected above.
             let r = unsafe { ratios(&y, &q, 0.5, f64::NEG_INFINITY, &mut got) }.unwrap();
-            assert_eq!(
-                r,
-                BlockRatios {
-                    max,
-                    q_min,
-                    unloaded
-                },
-                "n = {n}"
-            );
+            assert_eq!(r, masked, "n = {n}");
             assert!(
                 want.iter()
                     .zip(&got)

@@ -212,9 +212,8 @@ impl<'a> SignalState<'a> {
                 val,
             );
         }
-        for (j, &(k, lateral, c)) in self.terms.iter().enumerate() {
-            let (y, q) = chs[k].range(a, b);
-            let x = if lateral { y } else { q };
+        for (j, term) in self.terms.iter().enumerate() {
+            let (x, c) = (input(term), term.2);
             // The first term starts the sum (offset + c x: 0 + x is x, so a
             // sum of forces is exactly what it is written as); unit
             // coefficients need no product.
