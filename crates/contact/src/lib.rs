@@ -51,10 +51,13 @@ pub mod geometry;
 pub mod hertz;
 pub mod kalker;
 pub mod material;
+pub mod normal;
 pub mod profile;
+mod roots;
 
 pub use creep::{ContactPatch, CreepForces, CreepLaw, CreepMethod, Creepages, TractionBound};
 pub use error::ContactError;
 pub use hertz::{HertzContact, HertzPatch, RelativeCurvature};
 pub use kalker::KalkerCoefficients;
 pub use material::Elastic;
+pub use normal::{NormalContact, PatchModel};

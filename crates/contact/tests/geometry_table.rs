@@ -149,3 +149,54 @@ fn loaded_pose_is_close_to_contact() {
         );
     }
 }
+
+/// The contact table handles the conformal poses of as the direct
+/// search does (issue #11, section 7): at the elastic pose of shifts where
+/// a patch is conformal, the same candidates, the same patch model, the
+/// lateral curvature in use within 3 % and the normal force within 2 % (the
+/// table's equivalent curvature comes from its samples through a cubic).
+#[test]
+fn the_table_treats_conformal_patches_as_the_direct_search() {
+    use derail_contact::PatchModel;
+    let geo = benchmark_geometry();
+    let material = Elastic::STEEL;
+    let mut equivalent = 0;
+    for y_mm in [-0.7, -0.5, -0.3, 0.3, 0.5] {
+        let y: f64 = y_mm * 1e-3;
+        let yaw = 0.0024 * y_mm;
+        let pose = geo.loaded_pose(y, yaw, 10_000.0, &material).unwrap();
+        let table = ContactTable::build(&geo, yaw, TableSettings::default()).unwrap();
+        let looked = table
+            .contacts(&pose, [RailShift::default(); 2], 0.0)
+            .unwrap();
+        let direct = geo.contacts(&pose, 0.0);
+        assert_eq!(direct.len(), looked.len(), "y {y_mm} mm");
+        for (d, l) in direct.iter().zip(&looked) {
+            let (dc, dm) = d.patch_curvature();
+            let (lc, lm) = l.patch_curvature();
+            assert_eq!(dm, lm, "y {y_mm} mm, {:?}: patch model", d.side);
+            assert!(
+                (lc.b / dc.b - 1.0).abs() < 0.03,
+                "y {y_mm}: B {} vs {}",
+                lc.b,
+                dc.b
+            );
+            let n = |c: &derail_contact::geometry::ContactPoint| {
+                c.normal_contact(&material)
+                    .unwrap()
+                    .normal_force(c.penetration())
+            };
+            assert!(
+                (n(l) / n(d) - 1.0).abs() < 0.02,
+                "y {y_mm}: N {} vs {}",
+                n(l),
+                n(d)
+            );
+            equivalent += (dm == PatchModel::EquivalentEllipse) as usize;
+        }
+    }
+    assert!(
+        equivalent >= 5,
+        "only {equivalent} conformal patches compared"
+    );
+}

@@ -30,6 +30,7 @@
 //! the deeper one.
 
 mod kinematics;
+mod patch;
 mod rail_section;
 mod search;
 mod table;
@@ -43,6 +44,7 @@ pub use wheelset::WheelsetGeometry;
 use crate::error::ContactError;
 use crate::hertz::{HertzContact, RelativeCurvature};
 use crate::material::Elastic;
+use crate::normal::{NormalContact, PatchModel, lateral_curvature};
 
 /// Left or right wheel/rail, named looking in the running direction (+x).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -117,7 +119,7 @@ pub struct WheelsetPose {
 ///
 /// For a patch that interpenetrates, the point (positions, angle, radius,
 /// curvatures) is its reference point, the squared-interpenetration centroid
-/// of the connected interpenetration (see `search.rs`, `patch_reference`),
+/// of the connected interpenetration (see `patch.rs`),
 /// and `separation` is minus the deepest interpenetration (the Hertz
 /// approach). For a candidate apart from the rail, the point is where the
 /// gap is smallest and `separation` that gap.
@@ -154,6 +156,10 @@ pub struct ContactPoint {
     pub rail_curvature_y: f64,
     /// Normal separation (m): positive a gap, negative an interpenetration.
     pub separation: f64,
+    /// Lateral relative curvature of the parabola with the same virtual
+    /// interpenetration region (1/m; `patch.rs`), `None` for a candidate
+    /// apart from its rail or too shallow to resolve it.
+    pub equivalent_lateral_curvature: Option<f64>,
 }
 
 impl ContactPoint {
@@ -175,6 +181,25 @@ impl ContactPoint {
     /// conformal or concave there).
     pub fn hertz(&self, material: &Elastic) -> Result<HertzContact, ContactError> {
         HertzContact::new(self.relative_curvature(), material)
+    }
+
+    /// The normal contact model of this candidate: Hertz at the local
+    /// curvatures, or the equivalent ellipse of its interpenetration region
+    /// where that region is narrower than the local curvature implies
+    /// ([`NormalContact::at`]).
+    pub fn normal_contact(&self, material: &Elastic) -> Result<NormalContact, ContactError> {
+        NormalContact::at(
+            self.relative_curvature(),
+            self.equivalent_lateral_curvature,
+            material,
+        )
+    }
+
+    /// The relative curvatures [`Self::normal_contact`] uses, and its model.
+    pub fn patch_curvature(&self) -> (RelativeCurvature, PatchModel) {
+        let local = self.relative_curvature();
+        let (b, model) = lateral_curvature(local.b, self.equivalent_lateral_curvature);
+        (RelativeCurvature { a: local.a, b }, model)
     }
 
     /// Unit normal on the wheel (from the rail into the wheel), track axes.

@@ -1,9 +1,11 @@
 //! Direct contact search and the vertical/roll equilibrium of the wheelset.
 
+use super::patch::GapFunction;
 use super::wheelset::LocusPoint;
 use super::{ContactPoint, Side, WheelsetGeometry, WheelsetPose};
 use crate::error::{ContactError, positive};
 use crate::material::Elastic;
+use crate::roots::illinois;
 
 /// Sampling step of the wheel profile in the direct search (m of arc).
 const SEARCH_STEP: f64 = 2e-4;
@@ -35,23 +37,34 @@ impl WheelsetGeometry {
         let gaps: Vec<f64> = (0..=n)
             .map(|i| self.vertical_gap(side, i as f64 * step, pose))
             .collect();
+        let function = GapFunction {
+            gap: |s: f64| self.vertical_gap(side, s, pose),
+            samples: &gaps,
+            step,
+        };
         let mut out: Vec<ContactPoint> = merged_minima(&gaps)
             .into_iter()
             .filter_map(|i| {
                 let lo = i.saturating_sub(1) as f64 * step;
                 let hi = (i + 1).min(n) as f64 * step;
-                let s_min = golden_minimum(|s| self.vertical_gap(side, s, pose), lo, hi);
-                let deepest = self.contact_at(side, s_min, pose)?;
+                let s_min = golden_minimum(function.gap, lo, hi);
+                let mut deepest = self.contact_at(side, s_min, pose)?;
+                if deepest.separation > max_separation {
+                    return None;
+                }
+                let cos_delta = deepest.contact_angle.cos();
+                let g_min = deepest.separation / cos_delta;
                 if deepest.separation >= 0.0 {
+                    let b = function.equivalent_curvature(s_min, g_min, cos_delta);
+                    deepest.equivalent_lateral_curvature = Some(b);
                     return Some(deepest);
                 }
-                let s_ref =
-                    patch_reference(&gaps, i, step, s_min, self.vertical_gap(side, s_min, pose));
-                let mut c = self.contact_at(side, s_ref, pose)?;
+                let region = function.region(s_min, g_min, cos_delta);
+                let mut c = self.contact_at(side, region.reference, pose)?;
                 c.separation = deepest.separation;
+                c.equivalent_lateral_curvature = Some(region.lateral_curvature);
                 Some(c)
             })
-            .filter(|c| c.separation <= max_separation)
             .collect();
         // Field side first: decreasing wheel profile y.
         out.sort_by(|a, b| {
@@ -120,6 +133,7 @@ impl WheelsetGeometry {
             wheel_curvature_y: p.wheel_curvature,
             rail_curvature_y: rail_curvature,
             separation: vertical_gap * delta.cos(),
+            equivalent_lateral_curvature: None,
         }
     }
 
@@ -159,7 +173,7 @@ impl WheelsetGeometry {
             let (l, r) = lift(roll);
             l - r
         };
-        let (mut lo, mut hi) = (-0.1, 0.1);
+        let (lo, hi) = (-0.1, 0.1);
         let (flo, fhi) = (f(lo), f(hi));
         if !(flo.is_finite() && fhi.is_finite() && flo > 0.0 && fhi < 0.0) {
             return Err(ContactError::NoConvergence {
@@ -170,15 +184,9 @@ impl WheelsetGeometry {
                 ),
             });
         }
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if f(mid) > 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        let roll = 0.5 * (lo + hi);
+        // f is continuous, with kinks where a wheel's contact jumps: a
+        // bracketing regula falsi, some 10-20 evaluations (bisection took 60).
+        let roll = illinois(|r| -f(r), lo, hi, 1e-13);
         let (zl, zr) = lift(roll);
         Ok(WheelsetPose {
             y,
@@ -188,8 +196,10 @@ impl WheelsetGeometry {
         })
     }
 
-    /// Vertical contact force on each wheel (N) from Hertz at every
-    /// interpenetrating candidate: `sum N_i cos δ_i` (creep forces omitted).
+    /// Vertical contact force on each wheel (N) from the normal contact law
+    /// of every interpenetrating candidate (Hertz, or the equivalent ellipse
+    /// of a conformal patch: [`ContactPoint::normal_contact`]):
+    /// `sum N_i cos δ_i` (creep forces omitted).
     pub fn vertical_loads(
         &self,
         pose: &WheelsetPose,
@@ -197,7 +207,7 @@ impl WheelsetGeometry {
     ) -> Result<[f64; 2], ContactError> {
         let mut loads = [0.0; 2];
         for c in self.contacts(pose, 0.0) {
-            let n = c.hertz(material)?.normal_force(c.penetration());
+            let n = c.normal_contact(material)?.normal_force(c.penetration());
             loads[(c.side == Side::Right) as usize] += n * c.contact_angle.cos();
         }
         Ok(loads)
@@ -302,36 +312,6 @@ pub(crate) fn merged_minima(g: &[f64]) -> Vec<usize> {
         }
     }
     minima
-}
-
-/// Reference point of an interpenetrating patch: the centroid of the
-/// connected interpenetration run around sample `i`, weighted by the square
-/// of the vertical interpenetration (the refined deepest point included).
-///
-/// Why this weight: the contact point must follow the load, not only the
-/// deepest point, where the gap is nearly flat (a wide, almost conformal
-/// tread contact). Squared interpenetration weights the deep part strongly
-/// yet moves toward a broad shoulder; against CONTACT's elastic
-/// (non-Hertzian) patch reference points on Manchester it stays within
-/// 0.5 mm at every shift, where the deepest point misses by 1.4 mm at the
-/// centred position and the linear (Winkler-like) weight by 1.1 mm
-/// (docs/validation.md). The weight is an empirical choice.
-pub(crate) fn patch_reference(gaps: &[f64], i: usize, step: f64, s_min: f64, g_min: f64) -> f64 {
-    let (mut lo, mut hi) = (i, i);
-    while lo > 0 && gaps[lo - 1] < 0.0 {
-        lo -= 1;
-    }
-    while hi + 1 < gaps.len() && gaps[hi + 1] < 0.0 {
-        hi += 1;
-    }
-    let (mut w, mut ws) = (g_min * g_min, g_min * g_min * s_min);
-    for (k, &g) in gaps.iter().enumerate().take(hi + 1).skip(lo) {
-        if g < 0.0 {
-            w += g * g;
-            ws += g * g * k as f64 * step;
-        }
-    }
-    ws / w
 }
 
 /// Golden-section minimum of a unimodal function on [lo, hi].

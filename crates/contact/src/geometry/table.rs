@@ -14,8 +14,9 @@
 //! (exact for any y), and two-point contact and jumps of the contact point
 //! are found as sharply as by the direct search.
 
+use super::patch::sampled_region;
 use super::rail_section::{RailHeights, RailSection};
-use super::search::{merged_minima, patch_reference};
+use super::search::merged_minima;
 use super::wheelset::{Attitude, LocusPoint};
 use super::{ContactPoint, Side, WheelsetGeometry, WheelsetPose};
 use crate::error::ContactError;
@@ -69,6 +70,8 @@ pub struct ContactTable {
     settings: TableSettings,
     rolls: usize,
     samples: usize,
+    /// Wheel profile arc between samples (m).
+    ds: f64,
     /// [side][roll][sample] locus in wheelset axes.
     loci: [Vec<LocusPoint>; 2],
     /// The same loci's coordinates only, packed for the gap scan.
@@ -126,6 +129,7 @@ impl ContactTable {
             settings,
             rolls,
             samples,
+            ds,
             loci,
         })
     }
@@ -255,26 +259,30 @@ impl ContactTable {
         let first = out.len();
         for i in merged_minima(gaps) {
             let (u_min, g_min) = cubic_minimum(gaps, i);
-            let u_ref = if g_min < 0.0 {
-                patch_reference(gaps, i, 1.0, u_min, g_min)
-            } else {
-                u_min
-            };
             let at = |u| self.contact_at(side, (a, b, t), u, &place, (heights, origin));
-            let Some(mut c) = at(u_ref) else {
+            let Some(deepest) = at(u_min) else {
                 continue;
             };
             // The gap from the cubic through the samples, not from the chord
             // between two samples (whose sagitta is a fraction of a µm).
-            let delta_min = if u_ref == u_min {
-                c.contact_angle
-            } else {
-                at(u_min).map_or(c.contact_angle, |d| d.contact_angle)
-            };
-            c.separation = g_min * delta_min.cos();
-            if c.separation <= max_separation {
-                out.push(c);
+            let cos = deepest.contact_angle.cos();
+            let separation = g_min * cos;
+            if separation > max_separation {
+                continue;
             }
+            let region = sampled_region(gaps, u_min, g_min, self.ds, cos);
+            let mut c = if region.reference == u_min {
+                deepest
+            } else {
+                match at(region.reference) {
+                    Some(c) => c,
+                    None => continue,
+                }
+            };
+            c.separation = separation;
+            c.equivalent_lateral_curvature =
+                Some(region.lateral_curvature).filter(|b| b.is_finite());
+            out.push(c);
         }
         out[first..].sort_by(|p, q| {
             q.wheel_y
