@@ -319,10 +319,23 @@ fn warm_starts_and_threads_change_the_cost_not_the_answer() {
             (a.aoa, a.lateral_force, a.status),
             (b.aoa, b.lateral_force, b.status)
         );
+        // To the iteration tolerances: the pose places the flange contact's
+        // wheel point within 1e-8 m of its target, from either start; where
+        // Y/Q is steepest (8.2 at -10 mrad, Fy = 50 kN, an almost unloaded
+        // flange that slides longitudinally) 2e-9 m of it, through the
+        // rolling radius and so the flange's longitudinal creepage, moves
+        // Y/Q by 1.2e-6 of itself.
         if let (Some(x), Some(y)) = (a.state, b.state) {
             assert!(
-                (x.yq - y.yq).abs() < 1e-6 * x.yq
-                    && (x.dq_q0.unwrap() - y.dq_q0.unwrap()).abs() < 1e-6
+                (x.yq - y.yq).abs() < 1e-5 * x.yq
+                    && (x.dq_q0.unwrap() - y.dq_q0.unwrap()).abs() < 1e-6,
+                "aoa {}, Fy {:?}: Y/Q {} / {}, dQ/Q0 {:?} / {:?}",
+                a.aoa,
+                a.lateral_force,
+                x.yq,
+                y.yq,
+                x.dq_q0,
+                y.dq_q0
             );
         }
     }

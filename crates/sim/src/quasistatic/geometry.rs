@@ -25,31 +25,25 @@
 //! choices meet continuously.
 //!
 //! # Solver
-//! Unknowns: lateral shift y, vertical shift z and roll phi of the wheelset
-//! (yaw = angle of attack, given). Conditions on vertical gaps
-//! `g = separation / cos(delta)` of the contact crate's direct search
-//! ([`WheelsetGeometry::side_contacts`]): the flange contact's wheel point at
-//! the flank target and `g = 0` there, `g = 0` at the right tread (or, for
-//! the two-point pose, `g = 0` at the left tread instead of the flank
-//! point). Newton steps with the Jacobian of the local contact geometry: a
-//! wheel shifted by (dY, dZ) changes the gap at a contact of slope `tan d` by
-//! `dZ - tan d dY` (left; `+` for the right wheel), and on a straight flank
-//! the contact slides along it, so the wheel point's height changes by
-//! `-tan d dY`; a roll `dphi` moves a wheel point at arm b, depth r by
-//! `(r dphi, +-b dphi)`.
+//! The pose equations and their globalised Newton iteration are in
+//! [`super::pose_solver`]. A pose is sought from the caller's start (a
+//! neighbouring solution along a sweep), else from a cold start; the lift
+//! from the two-point contact to the flank target is solved directly and,
+//! if that fails, by continuation from the two-point solution in the
+//! height of the flange contact (steps of at most 1 mm, halved on failure).
+//! The flank target is a smooth function of the flange angle, so this finds
+//! the pose at every angle of a family where the direct iteration finds its
+//! neighbours (`tests/quasistatic_domain.rs` sweeps the domain).
 
 use super::error::SimError;
 use super::model::ClimbModel;
-use derail_contact::geometry::{ContactPoint, Side, WheelsetPose};
+use super::pose_solver::{Candidates, Conditions, POSE_TOL, vertical_gap};
+use derail_contact::geometry::{ContactPoint, WheelsetPose};
 
-/// Convergence of the pose: gaps (m), and the flange contact's wheel point
-/// (m; the contact search locates it to about 1e-9 m).
-const POSE_TOL: f64 = 1e-10;
-const WHEEL_POINT_TOL: f64 = 1e-8;
-const MAX_POSE_ITERATIONS: usize = 40;
-/// Largest step per iteration: lateral/vertical (m), roll (rad).
-const MAX_SHIFT_STEP: f64 = 1e-3;
-const MAX_ROLL_STEP: f64 = 2e-3;
+/// Largest change of the flange contact's height per continuation step (m).
+const CONTINUATION_STEP: f64 = 1e-3;
+/// Continuation gives up below this step (m).
+const MIN_CONTINUATION_STEP: f64 = 1e-6;
 
 /// How the critical pose was fixed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -80,17 +74,6 @@ pub struct CriticalGeometry {
     pub iterations: usize,
 }
 
-/// The contacts the pose conditions look at, at one pose.
-struct Candidates {
-    flange: ContactPoint,
-    left_tread: Option<ContactPoint>,
-    right: ContactPoint,
-}
-
-fn vertical_gap(c: &ContactPoint) -> f64 {
-    c.separation / c.contact_angle.cos()
-}
-
 /// The critical geometry of a solved pose.
 fn critical(
     aoa: f64,
@@ -114,7 +97,8 @@ fn critical(
 
 impl ClimbModel {
     /// The critical pose at angle of attack `aoa` (rad), starting from
-    /// `start` (a neighbouring solution) or from the flank/rail match.
+    /// `start` (a neighbouring solution) and, failing that, from the
+    /// flank/rail match.
     pub fn critical_geometry(
         &self,
         aoa: f64,
@@ -129,33 +113,90 @@ impl ClimbModel {
                 "the angle of attack {aoa} rad is outside +-200 mrad"
             )));
         }
-        let mut pose = start.map_or_else(
-            || self.initial_pose(aoa),
-            |p| WheelsetPose { yaw: aoa, ..*p },
-        );
+        let warm = start.map(|p| WheelsetPose { yaw: aoa, ..*p });
+        let mut error = String::new();
+        for from in warm.into_iter().chain([self.initial_pose(aoa)]) {
+            match self.critical_from(aoa, from) {
+                Ok(g) => return Ok(g),
+                Err(e) => error = e,
+            }
+        }
+        Err(fail(error))
+    }
+
+    /// The critical pose from one start: the two-point contact first; where
+    /// its flange contact lies on the flank past the target it is the
+    /// critical pose, otherwise the wheel is lifted from it until the
+    /// contact reaches the target.
+    fn critical_from(&self, aoa: f64, start: WheelsetPose) -> Result<CriticalGeometry, String> {
         let mut iterations = 0;
-        // The two-point contact first: where its flange contact lies on the
-        // flank past the target, it is the critical pose; otherwise the
-        // wheel is lifted from it until the contact reaches the target.
-        let mut two_point = pose;
-        if let Ok((c, it)) = self.solve_pose(&mut two_point, true) {
+        let mut two_point = start;
+        let mut lift_from = None;
+        if let Ok((c, it)) = self.solve_pose(&mut two_point, Conditions::TwoPoint) {
             iterations += it;
             if c.flange.wheel_z <= self.flank.wheel_z {
                 let placement = FlangePlacement::TwoPoint;
                 return Ok(critical(aoa, two_point, &c, placement, iterations));
             }
-            pose = two_point;
+            lift_from = Some((two_point, c.flange.wheel_z));
         }
-        let (c, it) = self.solve_pose(&mut pose, false).map_err(fail)?;
+        let target = Conditions::FlangeAt(self.flank.wheel_z);
+        let mut pose = lift_from.map_or(start, |(p, _)| p);
+        let (c, it) = match (self.solve_pose(&mut pose, target), lift_from) {
+            (Ok(done), _) => done,
+            (Err(_), Some((from, height))) => {
+                pose = from;
+                self.lift_by_continuation(&mut pose, height)?
+            }
+            (Err(e), None) => return Err(e),
+        };
         iterations += it;
         if let Some(t) = c.left_tread.filter(|t| vertical_gap(t) < -POSE_TOL) {
-            return Err(fail(format!(
+            return Err(format!(
                 "the flange contact cannot reach the flank target without the tread penetrating its rail by {:.3} mm, and no two-point contact was found",
                 -vertical_gap(&t) * 1e3
-            )));
+            ));
         }
         let placement = FlangePlacement::FlankStart;
         Ok(critical(aoa, pose, &c, placement, iterations))
+    }
+
+    /// From the two-point pose `pose`, whose flange contact's wheel point
+    /// lies at height `from` (m), to the flank target by continuation in
+    /// that height.
+    fn lift_by_continuation(
+        &self,
+        pose: &mut WheelsetPose,
+        from: f64,
+    ) -> Result<(Candidates, usize), String> {
+        let target = self.flank.wheel_z;
+        let (mut reached, mut step) = (from, CONTINUATION_STEP);
+        let mut iterations = 0;
+        loop {
+            let next = if (target - reached).abs() <= step {
+                target
+            } else {
+                reached + step * (target - reached).signum()
+            };
+            let mut trial = *pose;
+            match self.solve_pose(&mut trial, Conditions::FlangeAt(next)) {
+                Ok((c, it)) => {
+                    iterations += it;
+                    *pose = trial;
+                    reached = next;
+                    if next == target {
+                        return Ok((c, iterations));
+                    }
+                }
+                Err(e) if step < MIN_CONTINUATION_STEP => {
+                    return Err(format!(
+                        "continuation from the two-point contact stopped {:.3} mm short of the flank target: {e}",
+                        (reached - target).abs() * 1e3
+                    ));
+                }
+                Err(_) => step *= 0.5,
+            }
+        }
     }
 
     /// Cold start: the flank middle put on its rail point, the climb shared
@@ -171,108 +212,5 @@ impl ClimbModel {
             roll: 0.5 * climb / g.wheel_origin(),
             yaw: aoa,
         }
-    }
-
-    /// Newton iteration on (y, z, roll); `two_point` selects the conditions.
-    fn solve_pose(
-        &self,
-        pose: &mut WheelsetPose,
-        two_point: bool,
-    ) -> Result<(Candidates, usize), String> {
-        for it in 0..MAX_POSE_ITERATIONS {
-            let c = self.candidates(pose)?;
-            let (f, jac) = self.pose_system(&c, two_point)?;
-            let first_tol = if two_point { POSE_TOL } else { WHEEL_POINT_TOL };
-            if f[0].abs() < first_tol && f[1].abs() < POSE_TOL && f[2].abs() < POSE_TOL {
-                return Ok((c, it));
-            }
-            let step = super::newton::solve3(&jac, &[-f[0], -f[1], -f[2]])
-                .ok_or_else(|| "singular pose Jacobian".to_string())?;
-            let limit = (MAX_SHIFT_STEP / step[0].abs().max(step[1].abs()))
-                .min(MAX_ROLL_STEP / step[2].abs())
-                .min(1.0);
-            pose.y += limit * step[0];
-            pose.z += limit * step[1];
-            pose.roll += limit * step[2];
-        }
-        Err(format!(
-            "the pose did not converge in {MAX_POSE_ITERATIONS} iterations (last y = {:.3} mm, roll = {:.3} mrad)",
-            pose.y * 1e3,
-            pose.roll * 1e3
-        ))
-    }
-
-    /// Residuals and Jacobian (rows: first condition, left gap, right gap;
-    /// columns: y, z, roll) of the pose conditions.
-    fn pose_system(
-        &self,
-        c: &Candidates,
-        two_point: bool,
-    ) -> Result<([f64; 3], [[f64; 3]; 3]), String> {
-        let left_row = |p: &ContactPoint| {
-            let t = p.contact_angle.tan();
-            [-t, 1.0, p.lateral_arm - t * p.rolling_radius]
-        };
-        let r = &c.right;
-        let tr = r.contact_angle.tan();
-        let right_row = [tr, 1.0, -r.lateral_arm + tr * r.rolling_radius];
-        let (first, first_row) = if two_point {
-            let tread = c
-                .left_tread
-                .ok_or_else(|| "the flanging wheel has no tread contact candidate".to_string())?;
-            (vertical_gap(&tread), left_row(&tread))
-        } else {
-            let t = c.flange.contact_angle.tan();
-            (
-                c.flange.wheel_z - self.flank.wheel_z,
-                [-t, 0.0, -t * c.flange.rolling_radius],
-            )
-        };
-        Ok((
-            [first, vertical_gap(&c.flange), vertical_gap(r)],
-            [first_row, left_row(&c.flange), right_row],
-        ))
-    }
-
-    /// The left wheel's flange candidate closest to its rail,
-    /// its field-most (tread) candidate, and the right wheel's closest one.
-    fn candidates(&self, pose: &WheelsetPose) -> Result<Candidates, String> {
-        let g = &self.geometry;
-        let left = g.side_contacts(Side::Left, pose, f64::INFINITY);
-        let right = g.side_contacts(Side::Right, pose, f64::INFINITY);
-        let flank = self.flank;
-        // The flange contact: of the candidates with contact angles of at
-        // least half the flank's, the one closest to (or deepest into) the
-        // rail. A yawed wheel can show two, in the throat and, leading, on
-        // the flank; the other one must then be clear of the rail.
-        let steep = |c: &&ContactPoint| c.contact_angle >= 0.5 * flank.angle;
-        let flange = *left
-            .iter()
-            .filter(steep)
-            .min_by(|a, b| a.separation.total_cmp(&b.separation))
-            .ok_or_else(|| {
-                let angles: Vec<String> = left
-                    .iter()
-                    .map(|c| format!("{:.1}", c.contact_angle.to_degrees()))
-                    .collect();
-                format!(
-                    "no flange contact: the flanging wheel's contact candidates have contact angles of [{}] deg, none near the flank's {:.1} deg",
-                    angles.join(", "),
-                    flank.angle.to_degrees()
-                )
-            })?;
-        let left_tread = left
-            .first()
-            .copied()
-            .filter(|t| t.contact_angle < 0.5 * flank.angle);
-        let right = *right
-            .iter()
-            .min_by(|a, b| a.separation.total_cmp(&b.separation))
-            .ok_or_else(|| "the right wheel has no contact candidate".to_string())?;
-        Ok(Candidates {
-            flange,
-            left_tread,
-            right,
-        })
     }
 }

@@ -1,5 +1,7 @@
-//! One loaded contact of the critical state: Hertz patch, creepages, creep
-//! forces, and the force and moment it puts on the wheelset.
+//! One loaded contact of the critical state: its patch (Hertz, or the
+//! contact crate's equivalent ellipse where the profiles are conformal),
+//! creepages, creep forces, and the force and moment it puts on the
+//! wheelset.
 //!
 //! Rail-on-wheel force in track axes (contact crate frames):
 //! `F = N n + Fx e_x + Fy y_c`, with `n` the normal into the wheel and `y_c`
@@ -12,14 +14,16 @@ use super::kinematics::ContactKinematics;
 use super::vec3::{Vec3, add, combine, cross, scale};
 use derail_contact::geometry::{ContactPoint, WheelsetGeometry, WheelsetPose};
 use derail_contact::{
-    ContactPatch, CreepForces, CreepLaw, CreepMethod, Creepages, Elastic, HertzContact, HertzPatch,
+    ContactPatch, CreepForces, CreepLaw, CreepMethod, Creepages, Elastic, HertzPatch, NormalContact,
 };
 
 /// A contact point prepared for repeated force evaluation.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct LoadedContact {
     pub point: ContactPoint,
-    hertz: HertzContact,
+    /// Normal contact law: Hertz, or the equivalent ellipse of a conformal
+    /// patch.
+    normal_law: NormalContact,
     /// From the wheelset centre to the contact (m, track axes).
     pub rho: Vec3,
     pub normal: Vec3,
@@ -61,7 +65,7 @@ impl LoadedContact {
         let p = point.position;
         Ok(Self {
             point,
-            hertz: point.hertz(material)?,
+            normal_law: point.normal_contact(material)?,
             rho: [p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]],
             normal: point.normal(),
             lateral: point.lateral_tangent(),
@@ -72,7 +76,7 @@ impl LoadedContact {
     /// The contact loaded with normal force `n` (N, > 0) at wheelset
     /// rotation `kappa` (1/m).
     pub fn load(&self, m: &ContactModel, n: f64, kappa: f64) -> Result<ContactLoad, SimError> {
-        let patch = self.hertz.patch(n)?;
+        let patch = self.normal_law.patch(n)?;
         let contact = ContactPatch::from_hertz(&patch, m.friction, m.material)?;
         let creepages = self.kinematics.creepages(kappa, m.spin);
         let creep = m.law.forces(&contact, &creepages);

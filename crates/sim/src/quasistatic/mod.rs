@@ -32,11 +32,13 @@ pub mod limits;
 mod loaded;
 mod model;
 mod newton;
+mod pose_solver;
 pub mod single_contact;
 mod state;
 pub mod sweep;
 pub(crate) mod vec3;
 pub mod wheelset;
+mod wheelset_limits;
 
 pub use config::{ClimbConfig, CreepModel, WheelPreset};
 pub use error::SimError;

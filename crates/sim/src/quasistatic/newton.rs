@@ -1,5 +1,6 @@
-//! Small dense solvers: a 3x3 linear solve and a damped Newton iteration
-//! with a forward-difference Jacobian (the equilibrium has three unknowns).
+//! Small dense solvers: a 3x3 linear solve, a damped Newton iteration with
+//! a forward-difference Jacobian (the equilibrium has three unknowns) and a
+//! bracketing root finder.
 
 /// Solves `a x = b` by Gaussian elimination with partial pivoting; `None`
 /// when `a` is singular to working precision.
@@ -31,6 +32,40 @@ pub(crate) fn solve3(a: &[[f64; 3]; 3], b: &[f64; 3]) -> Option<[f64; 3]> {
         x[i] = (m[i][3] - tail) / m[i][i];
     }
     Some(x)
+}
+
+/// Root of `g` in the bracket `(a, b, g(a), g(b))` with `g(a) < 0 <= g(b)`
+/// by the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11,
+/// 1971): stops at `|g| < g_tol` or a bracket narrower than `x_tol`, or
+/// where `g` cannot be evaluated (not finite), at the last point tried.
+pub(crate) fn illinois(
+    mut g: impl FnMut(f64) -> f64,
+    (mut a, mut b, mut ga, mut gb): (f64, f64, f64, f64),
+    g_tol: f64,
+    x_tol: f64,
+) -> f64 {
+    let mut side = 0;
+    for _ in 0..100 {
+        let c = (a * gb - b * ga) / (gb - ga);
+        let gc = g(c);
+        if !gc.is_finite() || gc.abs() < g_tol || (b - a).abs() < x_tol {
+            return c;
+        }
+        if gc < 0.0 {
+            (a, ga) = (c, gc);
+            if side == -1 {
+                gb *= 0.5;
+            }
+            side = -1;
+        } else {
+            (b, gb) = (c, gc);
+            if side == 1 {
+                ga *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    0.5 * (a + b)
 }
 
 /// Settings of [`damped_newton`].

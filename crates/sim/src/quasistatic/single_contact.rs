@@ -13,6 +13,14 @@
 //! rolling speed (xi = -1) when driving. The first root from xi = 0 is taken
 //! (the state reached first as the torque grows).
 //!
+//! # A wedged flange
+//! Where the lateral creep force points down the flank (negative angle of
+//! attack) and the contact slides, the contact force on the wheel points
+//! down once `mu tan(delta) >= 1`: the flange holds the wheel on its rail
+//! whatever Y, and there is no critical state of climb. Such a point is
+//! [`PointStatus::NoFlangeContact`] with that reason, as the wheelset
+//! analysis reports a wedged flange.
+//!
 //! # Beyond what the contact can transmit
 //! |X/Q| is bounded: at full longitudinal saturation `|X| -> mu N`, the
 //! lateral creep force vanishes and `|X/Q| -> mu / cos a` (0.6 at 60 deg,
@@ -25,6 +33,7 @@ use super::geometry::CriticalGeometry;
 use super::limits::ReferenceLimits;
 use super::loaded::{ContactLoad, LoadedContact};
 use super::model::ClimbModel;
+use super::newton::illinois;
 use super::state::{ClimbPoint, ContactState, CriticalState, PointStatus};
 
 /// Scan of |xi| for the first bracket: 0, then 1e-6 doubling up to 1.
@@ -72,10 +81,16 @@ impl ClimbModel {
         for &xi in &scan {
             match eval(xi) {
                 Some((_, v)) => values.push(dir * v),
+                None if flange
+                    .load(&model, n, flange.kinematics.kappa_for_xi(xi))
+                    .is_ok() =>
+                {
+                    return fail(PointStatus::NoFlangeContact, wedged(xi, values.len()));
+                }
                 None => {
                     return fail(
                         PointStatus::NotConverged,
-                        format!("the flange contact carries no vertical force at xi = {xi}"),
+                        format!("the creep law could not be evaluated at xi = {xi}"),
                     );
                 }
             }
@@ -84,14 +99,14 @@ impl ClimbModel {
             Some(0) => (0.0, PointStatus::Converged, None),
             Some(k) => {
                 let g = |xi: f64| eval(xi).map_or(f64::NAN, |(_, v)| dir * v - target);
+                let bracket = (
+                    scan[k - 1],
+                    scan[k],
+                    values[k - 1] - target,
+                    values[k] - target,
+                );
                 (
-                    illinois(
-                        g,
-                        scan[k - 1],
-                        scan[k],
-                        values[k - 1] - target,
-                        values[k] - target,
-                    ),
+                    illinois(g, bracket, XQ_TOL, XI_TOL),
                     PointStatus::Converged,
                     None,
                 )
@@ -144,37 +159,18 @@ impl ClimbModel {
     }
 }
 
-/// Root of `g` in [a, b] with `g(a) = ga < 0 <= g(b) = gb` by the Illinois
-/// variant of regula falsi (Dowell & Jarratt, BIT 11, 1971).
-fn illinois(
-    mut g: impl FnMut(f64) -> f64,
-    mut a: f64,
-    mut b: f64,
-    mut ga: f64,
-    mut gb: f64,
-) -> f64 {
-    let mut side = 0;
-    for _ in 0..100 {
-        let c = (a * gb - b * ga) / (gb - ga);
-        let gc = g(c);
-        if !gc.is_finite() || gc.abs() < XQ_TOL || (b - a).abs() < XI_TOL {
-            return c;
-        }
-        if gc < 0.0 {
-            (a, ga) = (c, gc);
-            if side == -1 {
-                gb *= 0.5;
-            }
-            side = -1;
-        } else {
-            (b, gb) = (c, gc);
-            if side == 1 {
-                ga *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    0.5 * (a + b)
+/// Why a flange contact whose vertical force is not positive at creepage
+/// `xi` (the `reached`-th point of the scan from free rolling) has no
+/// critical state.
+fn wedged(xi: f64, reached: usize) -> String {
+    let when = if reached == 0 {
+        "at free rolling (xi = 0)".to_string()
+    } else {
+        format!("at xi = {xi}, before the imposed X/Q is reached")
+    };
+    format!(
+        "the flange contact carries no vertical force {when}: its creep force down the flank at least cancels the lift of the normal force (a wedged flange, mu tan(delta) >= 1 when sliding), so the wheel cannot climb"
+    )
 }
 
 /// Maximum of a unimodal `f` on [lo, hi] (either order) by golden section.

@@ -11,11 +11,16 @@ use derail_contact::{CreepForces, Creepages};
 pub enum PointStatus {
     /// The critical state was found.
     Converged,
-    /// Single-contact analysis: the imposed X/Q exceeds what the contact can
-    /// transmit; the state is the saturated one (largest |X/Q|).
+    /// The imposed load exceeds what the critical state can take; the state
+    /// is the saturated one. Single-contact analysis: X/Q beyond the largest
+    /// |X/Q| the contact transmits (the state of that largest one).
+    /// Wheelset analysis: Fy beyond the largest the critical state holds
+    /// before the right wheel unloads (the state at that Fy).
     Saturated,
-    /// No equilibrium with the flange pressed on its rail: the lateral
-    /// forces pull the wheelset off the flanging rail (no climb possible).
+    /// No climb possible: the lateral forces pull the wheelset off the
+    /// flanging rail (no equilibrium with the flange pressed on it), or the
+    /// flange contact cannot carry a vertical load (wedged: its creep force
+    /// down the flank at least cancels the lift of its normal force).
     NoFlangeContact,
     /// The equilibrium iteration did not converge.
     NotConverged,

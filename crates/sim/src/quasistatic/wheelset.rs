@@ -33,25 +33,27 @@ use super::model::ClimbModel;
 use super::newton::{NewtonOutcome, NewtonSettings, damped_newton};
 use super::state::{ClimbPoint, ContactState, CriticalState, PointStatus};
 use super::vec3::{Vec3, add, dot};
+use super::wheelset_limits::Branch;
 
 /// Lower bound of a scaled normal force N / W while iterating.
-const MIN_LOAD_SHARE: f64 = 1e-7;
+pub(crate) const MIN_LOAD_SHARE: f64 = 1e-7;
 /// Residual tolerance (scaled by W and W r0).
-const TOLERANCE: f64 = 1e-10;
+pub(crate) const TOLERANCE: f64 = 1e-10;
 
 /// A converged solution, usable as the start of a neighbouring point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EquilibriumGuess(pub(crate) [f64; 3]);
 
 /// The equilibrium equations of one point, ready to iterate.
-struct WheelsetSystem<'a> {
+#[derive(Clone, Copy)]
+pub(crate) struct WheelsetSystem<'a> {
     flange: LoadedContact,
     tread: LoadedContact,
     model: ContactModel<'a>,
     axle: Vec3,
-    axle_load: f64,
+    pub(crate) axle_load: f64,
     radius: f64,
-    fy: f64,
+    pub(crate) fy: f64,
 }
 
 impl WheelsetSystem<'_> {
@@ -66,7 +68,7 @@ impl WheelsetSystem<'_> {
 
     /// Residuals of (4), (5), (7), scaled by W and W r0; the lateral one is
     /// the net push toward the flanging rail that the flange must take.
-    fn residual(&self, u: &[f64; 3]) -> Option<[f64; 3]> {
+    pub(crate) fn residual(&self, u: &[f64; 3]) -> Option<[f64; 3]> {
         let (a, b) = self.loads(u)?;
         let (f, m) = (add(a.force, b.force), add(a.moment, b.moment));
         let w = self.axle_load;
@@ -80,7 +82,12 @@ impl WheelsetSystem<'_> {
         Some([(f[1] + self.fy) / w, (f[2] - w) / w, spin_balance])
     }
 
-    fn newton(&self, start: [f64; 3]) -> Option<NewtonOutcome> {
+    /// The same system under another lateral force `fy` (N).
+    pub(crate) fn with_fy(&self, fy: f64) -> Self {
+        Self { fy, ..*self }
+    }
+
+    pub(crate) fn newton(&self, start: [f64; 3]) -> Option<NewtonOutcome> {
         damped_newton(|u| self.residual(u), start, &SETTINGS)
     }
 
@@ -103,7 +110,7 @@ impl WheelsetSystem<'_> {
     }
 }
 
-const SETTINGS: NewtonSettings = NewtonSettings {
+pub(crate) const SETTINGS: NewtonSettings = NewtonSettings {
     tolerance: TOLERANCE,
     max_iterations: 60,
     steps: [1e-7, 1e-7, 1e-9],
@@ -116,7 +123,10 @@ impl ClimbModel {
     /// estimate after eq. (2). When the iteration fails, the balance without
     /// flange force tells whether the flange can be loaded at all
     /// ([`PointStatus::NoFlangeContact`] if not); if it can, the iteration is
-    /// restarted from that lightly loaded state.
+    /// restarted from that lightly loaded state; failing that, the state is
+    /// sought on the branch of states over the flange load, and an Fy beyond
+    /// the largest the branch holds is [`PointStatus::Saturated`]
+    /// (`wheelset_limits.rs`).
     pub fn solve_wheelset(
         &self,
         geom: &CriticalGeometry,
@@ -157,13 +167,25 @@ impl ClimbModel {
                 None => {}
             }
         }
+        if out.is_none() {
+            match system.along_branch(start[2]) {
+                Branch::Solved(o) => out = Some(o),
+                Branch::Beyond(fy_max, at_max) if fy > fy_max => {
+                    return (
+                        self.saturated(&system, geom, fy, fy_max, &at_max, limits),
+                        None,
+                    );
+                }
+                Branch::Beyond(..) | Branch::Lost => {}
+            }
+        }
         let Some(out) = out else {
             let detail = first.map_or_else(
                 || "the creep law could not be evaluated at the start".to_string(),
                 |o| {
                     let r = o.residual;
                     format!(
-                        "the equilibrium iteration did not converge (residuals {:.2e} {:.2e} {:.2e} after {} iterations; a restart from a lightly loaded flange failed too)",
+                        "the equilibrium iteration did not converge (residuals {:.2e} {:.2e} {:.2e} after {} iterations; restarts from a lightly loaded flange and along the branch of states over the flange load failed too)",
                         r[0], r[1], r[2], o.iterations
                     )
                 },
@@ -185,6 +207,41 @@ impl ClimbModel {
                 (point, Some(EquilibriumGuess(out.x)))
             }
             Err((status, detail)) => (fail(status, detail), None),
+        }
+    }
+
+    /// The point of an Fy beyond the largest the critical state holds,
+    /// `fy_max` with the solution `at_max` (`wheelset_limits.rs`).
+    fn saturated(
+        &self,
+        system: &WheelsetSystem,
+        geom: &CriticalGeometry,
+        fy: f64,
+        fy_max: f64,
+        at_max: &NewtonOutcome,
+        limits: ReferenceLimits,
+    ) -> ClimbPoint {
+        let detail = format!(
+            "Fy = {:.3} kN exceeds the largest lateral force the critical state holds, {:.3} kN, at which the right wheel carries no load (the flanging wheel takes the whole axle load at its limit and climbs under any larger Fy whatever the roll moment); the state given is at {:.3} kN",
+            fy / 1e3,
+            fy_max / 1e3,
+            fy_max / 1e3
+        );
+        let fail = |status, detail: String| {
+            ClimbPoint::failed(geom.aoa, Some(fy), None, status, detail).with_limits(limits)
+        };
+        match self.wheelset_state(&system.with_fy(fy_max), geom, at_max) {
+            Ok(state) => ClimbPoint {
+                aoa: geom.aoa,
+                lateral_force: Some(fy),
+                xq_imposed: None,
+                status: PointStatus::Saturated,
+                limits,
+                state: Some(state),
+                detail: Some(detail),
+                iterations: at_max.iterations,
+            },
+            Err((status, why)) => fail(status, format!("{detail}; but there: {why}")),
         }
     }
 
