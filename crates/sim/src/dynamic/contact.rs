@@ -2,7 +2,9 @@
 //! geometry held between lookups ([`super::held`]).
 //!
 //! # Forces (track axes, forces on the wheel)
-//! Normal force from Hertz (contact crate) at the interpenetration `-s`,
+//! Normal force from the contact crate's normal contact law (Hertz, or the
+//! equivalent ellipse of a conformal patch, whose semi-axes then also feed
+//! the creep law) at the interpenetration `-s`,
 //! zero when `s >= 0` (no contact damping: a lifted wheel carries exactly
 //! nothing, and the force returns continuously, as `d^1.5`, on landing).
 //! Creepages from the rigid-body slip (contact crate,
@@ -129,7 +131,7 @@ impl ContactCache {
             }
             let hertz = c.hertz.ok_or_else(|| {
                 format!(
-                    "{} wheel: the contact at {:.1} deg is not Hertzian (conformal profiles)",
+                    "{} wheel: the contact at {:.1} deg has no normal contact law (conformal profiles without an interpenetration region)",
                     side.name(),
                     c.point.contact_angle.to_degrees()
                 )
@@ -152,7 +154,7 @@ impl ContactCache {
                 .map_err(|e| format!("{} wheel creepages: {e}", side.name()))?;
             let patch = hertz
                 .patch(n)
-                .map_err(|e| format!("{} wheel Hertz patch: {e}", side.name()))?;
+                .map_err(|e| format!("{} wheel contact patch: {e}", side.name()))?;
             let forces = if world.friction > 0.0 {
                 let cp = ContactPatch {
                     a: patch.a,
@@ -238,7 +240,8 @@ pub struct ContactDetail {
     pub rolling_radius: f64,
     pub lead: f64,
     pub normal_force: f64,
-    /// Hertz semi-axes a (rolling direction) and b (m).
+    /// Semi-axes a (rolling direction) and b (m) of the patch ellipse (Hertz
+    /// or the equivalent ellipse).
     pub semi_axes: [f64; 2],
     pub creepages: Creepages,
     pub creep_forces: CreepForces,

@@ -38,7 +38,7 @@ use super::lookup::{CandidateMotion, Lookup};
 use super::params::RefreshTolerance;
 use super::state::State;
 use super::vector::{Vec3, add, dot, rotate, sub};
-use derail_contact::HertzContact;
+use derail_contact::NormalContact;
 use derail_contact::geometry::{ContactPoint, RailShift, Side, WheelsetPose};
 
 /// Candidates farther from their rail than this are not held (m): more
@@ -54,9 +54,10 @@ const SAME_SHAPE: f64 = 1e-3;
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Held {
     pub point: ContactPoint,
-    /// `None` where the profiles are not Hertzian there (an error only if
+    /// The normal contact law (Hertz, or the equivalent ellipse of a
+    /// conformal patch); `None` where none can be built (an error only if
     /// the candidate comes into contact).
-    pub hertz: Option<HertzContact>,
+    pub hertz: Option<NormalContact>,
     /// Contact point minus wheelset centre at the lookup (m).
     arm: Vec3,
     /// Normal and lateral tangent at the lookup (track axes).
@@ -359,15 +360,15 @@ impl ContactCache {
     }
 }
 
-/// The Hertz shape of `p`: a held candidate's when the relative curvatures
-/// are the same (a tread on one arc of the rail head keeps them), else
-/// solved anew (elliptic integrals, about a microsecond).
-fn hertz_shape(p: &ContactPoint, previous: &[Held], world: &ContactWorld) -> Option<HertzContact> {
-    let c = p.relative_curvature();
+/// The normal contact law of `p`: a held candidate's when the relative
+/// curvatures it uses are the same (a tread on one arc of the rail head
+/// keeps them), else built anew (elliptic integrals, about a microsecond).
+fn hertz_shape(p: &ContactPoint, previous: &[Held], world: &ContactWorld) -> Option<NormalContact> {
+    let (c, model) = p.patch_curvature();
     let close = |a: f64, b: f64| (a - b).abs() <= SAME_SHAPE * a.abs().max(b.abs());
     previous
         .iter()
         .filter_map(|h| h.hertz)
-        .find(|h| close(h.curvature().a, c.a) && close(h.curvature().b, c.b))
-        .or_else(|| p.hertz(&world.material).ok())
+        .find(|h| h.model == model && close(h.curvature().a, c.a) && close(h.curvature().b, c.b))
+        .or_else(|| p.normal_contact(&world.material).ok())
 }

@@ -17,6 +17,8 @@
 //! Units SI, signs `derail_criteria::convention` (track axes x forward, y
 //! left, z up; the left wheel is the flanging wheel).
 
+#[cfg(test)]
+mod conformal_tests;
 pub mod contact;
 pub mod derail;
 pub mod error;

@@ -238,7 +238,7 @@ impl DynamicModel {
         let mut force = [[0.0; 3]; 2];
         let (mut nr, mut n_sum) = (0.0, 0.0);
         for c in self.geometry.contacts(&pose, 0.0) {
-            let n = c.hertz(&material)?.normal_force(c.penetration());
+            let n = c.normal_contact(&material)?.normal_force(c.penetration());
             let k = (c.side == Side::Right) as usize;
             force[k] = add(force[k], c.normal().map(|v| n * v));
             nr += n * c.rolling_radius;

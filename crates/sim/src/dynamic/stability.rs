@@ -60,7 +60,7 @@ impl DynamicModel {
                 t: 0.0,
                 detail: "no tread contact in the static pose".into(),
             })?;
-        let hertz = tread.hertz(&c.contact.material)?;
+        let hertz = tread.normal_contact(&c.contact.material)?;
         let k_h = hertz.stiffness(hertz.approach(3.0 * q0));
         let patch = hertz.patch(q0)?;
         let g = c.contact.material.shear_modulus;

@@ -25,7 +25,7 @@ impl DynamicModel {
         let material = self.config.contact.material;
         let mut loads = [0.0; 2];
         for c in self.table.contacts(pose, [RailShift::default(); 2], 0.0)? {
-            let n = c.hertz(&material)?.normal_force(c.penetration());
+            let n = c.normal_contact(&material)?.normal_force(c.penetration());
             loads[(c.side == Side::Right) as usize] += n * c.contact_angle.cos();
         }
         Ok(loads)
