@@ -272,3 +272,75 @@ fn bad_input_names_the_flag() {
     );
     assert!(!csv.exists(), "nothing is written on bad input");
 }
+
+/// Issue #11, section 7: the reported command failed at 65 deg ("the pose
+/// did not converge in 40 iterations") while 64.9 and 65.1 deg worked; now
+/// all three give converged points.
+#[test]
+fn the_reported_flange_angle_converges() {
+    let dir = tempfile::tempdir().unwrap();
+    for angle in ["64.9", "65", "65.1"] {
+        let csv = dir.path().join(format!("c{angle}.csv"));
+        succeed(&[
+            "climb-limit",
+            "--wheel",
+            "conventional-60",
+            "--flange-angle",
+            angle,
+            "--mu",
+            "0.4",
+            "--aoa",
+            "0,40",
+            "--fy",
+            "0",
+            "--out",
+            csv.to_str().unwrap(),
+        ]);
+        let (_, rows) = read_csv(&csv);
+        assert_eq!(rows.len(), 2);
+        for r in &rows {
+            assert_eq!(r["status"], "converged", "{angle} deg: {r:?}");
+            let a = num(r, "flange_angle_deg");
+            assert!((a - angle.parse::<f64>().unwrap()).abs() < 0.2, "{r:?}");
+        }
+    }
+}
+
+/// An Fy beyond the largest the critical state holds (the right wheel
+/// unloaded) is a saturated row with its reason and the state at that
+/// largest Fy: the right tread carries nothing, the flanging wheel the axle
+/// load (98 kN); below it the rows converge.
+#[test]
+fn a_lateral_force_beyond_the_state_is_saturated() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("sat.csv");
+    let svg = dir.path().join("sat.svg");
+    succeed(&[
+        "climb-limit",
+        "--wheel",
+        "conventional-60",
+        "--flange-angle",
+        "55",
+        "--mu",
+        "0.6",
+        "--aoa",
+        "40",
+        "--fy",
+        "30,50",
+        "--out",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    let (_, rows) = read_csv(&csv);
+    assert_eq!(rows[0]["status"], "converged", "{:?}", rows[0]);
+    let sat = &rows[1];
+    assert_eq!(sat["status"], "saturated", "{sat:?}");
+    assert!(num(sat, "tread_N_kN").abs() < 1e-2, "{sat:?}");
+    assert!((num(sat, "flange_Q_kN") - 98.0).abs() < 1e-2, "{sat:?}");
+    assert!(
+        sat["detail"].contains("exceeds the largest lateral force"),
+        "{sat:?}"
+    );
+    assert!(num(sat, "fy_kN") == 50.0);
+}

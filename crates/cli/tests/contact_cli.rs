@@ -281,3 +281,90 @@ fn bad_input_exits_2_and_names_the_problem() {
         "grid",
     );
 }
+
+/// Issue #11, section 7: with 10 kN per wheel used to fail for the
+/// whole range at y = -0.5 mm ("non-Hertzian contact"). From -1 to 0 mm in
+/// 0.1 mm steps every row is solved, both wheels carry their load, and the
+/// conformal patch of the right wheel at -0.5 mm is an equivalent ellipse.
+#[test]
+fn geometry_solves_the_conformal_shifts() {
+    let out = stdout(&derail(&[
+        "contact",
+        "geometry",
+        "--wheel",
+        &reference("MBench_S1002_v3.prw"),
+        "--rail",
+        &reference("MBench_UIC60_v3.prr"),
+        "--y",
+        "-1:0:0.1",
+        "--yaw-per-mm",
+        "0.0024",
+        "--load",
+        "10000",
+        "--csv",
+    ]));
+    let mut lines = out.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let idx = |c: &str| {
+        header
+            .iter()
+            .position(|h| *h == c)
+            .unwrap_or_else(|| panic!("column {c} missing"))
+    };
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let mut loads: std::collections::BTreeMap<(String, &str), f64> = Default::default();
+    for r in &rows {
+        assert_eq!(r[idx("status")], "ok", "{r:?}");
+        let n: f64 = r[idx("normal_force_N")].parse().unwrap();
+        let delta = r[idx("contact_angle_deg")]
+            .parse::<f64>()
+            .unwrap()
+            .to_radians();
+        *loads
+            .entry((r[idx("y_mm")].to_string(), r[idx("side")]))
+            .or_default() += n * delta.cos();
+    }
+    assert_eq!(loads.len(), 22, "both wheels at 11 shifts: {loads:?}");
+    for (k, q) in &loads {
+        assert!((q - 1e4).abs() < 2.0, "{k:?}: {q} N");
+    }
+    let conformal = rows
+        .iter()
+        .find(|r| r[idx("y_mm")] == "-0.5000" && r[idx("side")] == "right")
+        .unwrap();
+    assert_eq!(conformal[idx("patch_model")], "equivalent_ellipse");
+}
+
+/// A shift without a pose is a row with its status and reason; the other
+/// shifts are still written and the command succeeds (with a warning).
+#[test]
+fn a_shift_without_a_pose_does_not_kill_the_table() {
+    let o = derail(&[
+        "contact",
+        "geometry",
+        "--wheel",
+        &reference("MBench_S1002_v3.prw"),
+        "--rail",
+        &reference("MBench_UIC60_v3.prr"),
+        "--y",
+        "30:60:30",
+        "--csv",
+    ]);
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert!(
+        lines[0].ends_with(",patch_model,status,detail"),
+        "{}",
+        lines[0]
+    );
+    let ok = lines.iter().filter(|l| l.contains(",ok,")).count();
+    assert_eq!(ok, 2, "{out}");
+    let failed: Vec<&&str> = lines
+        .iter()
+        .filter(|l| l.contains(",pose_failed,"))
+        .collect();
+    assert_eq!(failed.len(), 1, "{out}");
+    assert!(failed[0].starts_with(",60.0000,") && failed[0].contains("no wheel/rail contact"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("1 of 3 rows have no contact result"), "{err}");
+}

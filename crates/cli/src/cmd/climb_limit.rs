@@ -262,9 +262,14 @@ fn write_plot(path: &Path, model: &ClimbModel, points: &[ClimbPoint], fig3: bool
             points: pts.iter().map(|p| (x(p), y(p))).collect(),
         }
     };
+    // Fig. 3 draws a saturated point at its imposed X/Q (the limit stays
+    // that of the largest X/Q transmitted); Fig. 2 leaves a saturated Fy
+    // out: its state belongs to the largest Fy the state holds, not to the
+    // curve's.
     let state = |p: &ClimbPoint| {
-        p.state
-            .filter(|_| p.status == PointStatus::Converged || p.status == PointStatus::Saturated)
+        let drawn =
+            p.status == PointStatus::Converged || (fig3 && p.status == PointStatus::Saturated);
+        p.state.filter(|_| drawn)
     };
     let groups = group(points, |p| {
         if fig3 {
