@@ -300,3 +300,25 @@ fn full_grid() {
         tally.failures.len()
     );
 }
+
+/// The full grid found imposed X/Q values reported saturated although the
+/// contact transmits them: X/Q(xi) peaked just above the target between two
+/// points of the creepage scan, whose values all lay below it. The root next
+/// to the peak is now found; the X/Q is the imposed one.
+#[test]
+fn an_xq_reached_only_near_the_peak_converges() {
+    for (preset, flange_deg, mu, aoa_mrad, xq) in [
+        (WheelPreset::Shinkansen70, 65.0, 0.2, -5.0, 0.5),
+        (WheelPreset::Conventional60, 77.2, 0.1, -20.0, 0.5),
+        (WheelPreset::Conventional60, 64.9, 0.2, -5.0, -0.5),
+    ] {
+        let mut config = ClimbConfig::for_preset(preset);
+        config.flange_angle = Some(f64::to_radians(flange_deg));
+        config.friction = mu;
+        let model = ClimbModel::new(config).unwrap();
+        let geom = model.critical_geometry(aoa_mrad * 1e-3, None).unwrap();
+        let p = model.solve_single_contact(&geom, xq);
+        assert_eq!(p.status, PointStatus::Converged, "{flange_deg} deg: {:?}", p.detail);
+        assert!((p.state.unwrap().xq - xq).abs() < 1e-8);
+    }
+}

@@ -123,10 +123,32 @@ impl ClimbModel {
                     hi,
                 );
                 let best = eval(xi).map_or(f64::NAN, |(_, v)| v);
-                let detail = format!(
-                    "imposed X/Q = {xq} exceeds the largest the contact transmits, {best:.4} (at xi = {xi:.4})"
-                );
-                (xi, PointStatus::Saturated, Some(detail))
+                if dir * best >= target {
+                    // The curve passes the target between two scan points,
+                    // near its peak: the first root lies between the scan
+                    // point before the peak (below the target) and the peak.
+                    let before = (0..scan.len())
+                        .rev()
+                        .find(|&i| scan[i].abs() < xi.abs())
+                        .unwrap_or(0);
+                    let bracket = (
+                        scan[before],
+                        xi,
+                        values[before] - target,
+                        dir * best - target,
+                    );
+                    let g = |xi: f64| eval(xi).map_or(f64::NAN, |(_, v)| dir * v - target);
+                    (
+                        illinois(g, bracket, XQ_TOL, XI_TOL),
+                        PointStatus::Converged,
+                        None,
+                    )
+                } else {
+                    let detail = format!(
+                        "imposed X/Q = {xq} exceeds the largest the contact transmits, {best:.4} (at xi = {xi:.4})"
+                    );
+                    (xi, PointStatus::Saturated, Some(detail))
+                }
             }
         };
         let Some((load, _)) = eval(xi) else {
