@@ -20,6 +20,7 @@ fn main() {
     fastsim_exact();
     fastsim_8x4();
     manchester();
+    conformal();
 }
 
 fn radius(t: &str) -> f64 {
@@ -352,7 +353,9 @@ fn manchester() {
             cs.len()
         );
     }
-    println!("\nOur elastic (Hertz) equilibrium for 10 kN per wheel against CONTACT's pose:\n");
+    println!(
+        "\nOur elastic equilibrium (Hertz; the equivalent ellipse where a patch is conformal) for 10 kN per wheel against CONTACT's pose:\n"
+    );
     println!("| y_ws | z_ws ref (mm) | ours | roll ref (mrad) | ours |");
     println!("|---:|---:|---:|---:|---:|");
     for r in read_csv("mbench_a22_contact.csv")
@@ -375,5 +378,45 @@ fn manchester() {
             num(r, "roll_ws_rad") * 1e3,
             p.roll * 1e3
         );
+    }
+}
+
+/// The elastic pose through the conformal shifts of A-2.2 (issue #11): the
+/// patch model and the ellipse of each wheel's loaded patch.
+fn conformal() {
+    println!(
+        "\nOur elastic pose (10 kN per wheel) through the conformal shifts, each wheel's loaded patch:\n"
+    );
+    println!(
+        "| y (mm) | z (mm) | roll (mrad) | wheel | rail y (mm) | angle (deg) | B (1/m) | B_eq (1/m) | model | penetration (µm) | N (N) | a (mm) | b (mm) | p0 (MPa) |"
+    );
+    println!("|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|");
+    let geo = benchmark_geometry();
+    let m = Elastic::STEEL;
+    for i in -10..=0 {
+        let y = i as f64 * 1e-4;
+        let pose = geo.loaded_pose(y, 0.0024 * y * 1e3, 1e4, &m).unwrap();
+        for c in geo.contacts(&pose, 0.0) {
+            let law = c.normal_contact(&m).unwrap();
+            let n = law.normal_force(c.penetration());
+            let p = law.patch(n).unwrap();
+            println!(
+                "| {:.1} | {:.4} | {:.4} | {} | {:.2} | {:.2} | {:.3} | {:.3} | {} | {:.2} | {:.0} | {:.2} | {:.2} | {:.0} |",
+                y * 1e3,
+                pose.z * 1e3,
+                pose.roll * 1e3,
+                c.side.name(),
+                c.rail_y * 1e3,
+                c.contact_angle.to_degrees(),
+                c.relative_curvature().b,
+                c.equivalent_lateral_curvature.unwrap_or(f64::NAN),
+                law.model.name(),
+                c.penetration() * 1e6,
+                n,
+                p.a * 1e3,
+                p.b * 1e3,
+                p.p0 * 1e-6
+            );
+        }
     }
 }

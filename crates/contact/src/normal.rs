@@ -10,25 +10,28 @@
 //! exist, while the real patch is bounded by the steeper gap around it.
 //!
 //! The region of the candidate (`geometry/patch.rs`) gives the curvature
-//! of the parabola with the same interpenetration at Piotrowski and Kik's
-//! virtual penetration (Vehicle System Dynamics 46, 2008), the *equivalent*
-//! lateral curvature `B_eq = ε δ / w²`. Where the gap is quadratic across
+//! of the parabola whose interpenetration has the same spread (the second
+//! moment of the squared interpenetration about the reference point), the
+//! *equivalent* lateral curvature `B_eq`. Where the gap is quadratic across
 //! the patch, `B_eq = B`. Where the local `B` is well below `B_eq` the gap
 //! steepens away from the reference point, as at a conformal patch bounded
 //! by steeper flanks, and the patch is Hertz's ellipse at `(A, B_eq)`: the
-//! equivalent ellipse, the idea of Piotrowski's equivalent Hertzian
-//! ellipses for non-Hertzian contact (J. Piotrowski, "Calculation of
-//! equivalent Hertzian ellipses with an approximate non-Hertzian method for
-//! normal contact problem", 3rd Reutlingen/Berlin workshop "Mehrkörper-
-//! dynamik in der Praxis", 1992), with the width taken from the region and
-//! Hertz's load-approach law of that ellipse.
+//! equivalent ellipse, Piotrowski's idea of equivalent Hertzian ellipses
+//! for non-Hertzian contact (J. Piotrowski, "Calculation of equivalent
+//! Hertzian ellipses with an approximate non-Hertzian method for normal
+//! contact problem", 3rd Reutlingen/Berlin workshop "Mehrkörperdynamik in
+//! der Praxis", 1992; the interpenetration-region model behind it:
+//! Piotrowski and Kik, Vehicle System Dynamics 46(1-2), 2008), with the
+//! width from the region's spread and Hertz's load-approach law of that
+//! ellipse.
 //!
 //! Which curvature, with `r = B / B_eq` ([`lateral_curvature`]):
 //!
 //! * `r >= 1/2` ([`HERTZ_FRACTION`]): Hertz at the local `B`. Every tread
 //!   and flange patch of the Manchester benchmark A-2.2 at CONTACT's
-//!   whole-millimetre poses has `r >= 0.57`, so the validated Hertzian
-//!   results (`docs/validation.md`) are unchanged;
+//!   whole-millimetre poses has `r >= 0.91`, and no loaded patch of the
+//!   parametric presets between -10 and 10 mm of shift falls below 1/2, so
+//!   the validated Hertzian results (`docs/validation.md`) are unchanged;
 //! * `r <= 1/4` ([`EQUIVALENT_FRACTION`], conformal `B <= 0` included):
 //!   the equivalent ellipse;
 //! * in between a smooth blend, so that the law is continuous in the pose

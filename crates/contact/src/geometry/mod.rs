@@ -156,9 +156,10 @@ pub struct ContactPoint {
     pub rail_curvature_y: f64,
     /// Normal separation (m): positive a gap, negative an interpenetration.
     pub separation: f64,
-    /// Lateral relative curvature of the parabola with the same virtual
-    /// interpenetration region (1/m; `patch.rs`), `None` for a candidate
-    /// apart from its rail or too shallow to resolve it.
+    /// Lateral relative curvature of the parabola whose interpenetration
+    /// has the same spread as this candidate's (1/m; `patch.rs`; measured 1 um
+    /// below the smallest gap for a candidate apart from its rail). `None`
+    /// only where a search does not provide it.
     pub equivalent_lateral_curvature: Option<f64>,
 }
 

@@ -18,44 +18,50 @@
 //!   (the empirical choice that keeps the Manchester A-2.2 contact points
 //!   within 0.5 mm of CONTACT's, `docs/validation.md`). For a gap that is
 //!   quadratic about its minimum it is the minimum itself.
-//! * **Equivalent lateral curvature**: Piotrowski and Kik (Vehicle System
-//!   Dynamics 46(1-2), 2008, "A simplified model of wheel/rail contact
-//!   mechanics for non-Hertzian problems and its application in rail vehicle
-//!   dynamic simulations") take the contact area as the interpenetration of
-//!   the undeformed profiles at a reduced, *virtual* penetration `ε δ`
-//!   (`ε` = [`VIRTUAL_PENETRATION`] = 0.55) rather than at the penetration
-//!   `δ`. Its lateral half-width `w` defines the curvature of the parabola
-//!   that has the same virtual region, `B_eq = ε δ / w²` (the gap measured
-//!   along the normal). For a gap that is quadratic across the patch,
-//!   `B_eq` is the relative curvature `B` of Hertz's theory whatever `ε`;
+//! * **Equivalent lateral curvature**: the curvature of the parabola whose
+//!   region has the same spread under the same weight. With `x` the arc from
+//!   the reference point and the weight `(level - g)²` over the connected
+//!   interval where `g < level`, a gap `g = g_min + k x²` has the variance
+//!   `σ² = h²/7` (`h²` = `depth / k`, `depth = level - g_min`), so
+//!   `B_eq = depth cos δ / (7 σ²)` (the normal gap `g cos δ`). For a gap that
+//!   is quadratic across the patch this is Hertz's relative curvature `B`;
 //!   for a conformal patch (a flat or concave gap between steeper flanks,
 //!   `B <= 0` at the reference point) it is the curvature of the parabola
-//!   that the flanks bound, from which an equivalent Hertzian ellipse
-//!   follows ([`super::ContactPoint::normal_contact`]).
+//!   of the same spread, from which an equivalent Hertzian ellipse follows
+//!   ([`super::ContactPoint::normal_contact`]). The level is the rail
+//!   (`level = 0`, the interpenetration itself) for a candidate penetrating
+//!   by at least [`PROBE_DEPTH`], else `PROBE_DEPTH` above the smallest
+//!   gap. The weight vanishes at the interval's ends, so `B_eq` follows the
+//!   region continuously as it grows (not where a second lobe joins it
+//!   through a hump sinking below the level: the region then takes in the
+//!   whole lobe at once, as the search merges two candidates into one).
+//!   Equivalent ellipses for non-Hertzian contacts are
+//!   Piotrowski's idea (J. Piotrowski, "Calculation of equivalent Hertzian
+//!   ellipses with an approximate non-Hertzian method for normal contact
+//!   problem", 3rd Reutlingen/Berlin workshop "Mehrkörperdynamik in der
+//!   Praxis", 1992; the interpenetration-region model behind it: Piotrowski
+//!   and Kik, Vehicle System Dynamics 46(1-2), 2008); this moment form of the
+//!   width is ours, checked against CONTACT in `docs/validation.md`.
 
 use crate::roots::illinois;
 
-/// Ratio of the virtual penetration to the penetration, Piotrowski & Kik
-/// (2008): their contact area is the interpenetration region at `ε δ`.
-pub const VIRTUAL_PENETRATION: f64 = 0.55;
-
-/// Depth (m, vertical) below its minimum at which the width of a candidate
+/// Depth (m, vertical) below the level at which the spread of a candidate
 /// that is apart from its rail, or penetrates it by less, is measured: a
 /// candidate held apart from the rail (the dynamic model's contacts between
-/// lookups) needs a patch law before it is loaded. At 1 um a Hertzian
-/// tread or flange gap is quadratic over its region to a fraction of a per
-/// cent.
+/// lookups) needs a patch law before it is loaded. Over the 1 um region a
+/// Hertzian tread or flange gap is quadratic to a fraction of a per cent.
 pub const PROBE_DEPTH: f64 = 1e-6;
 
 /// Ends of a region are located to this (m of arc).
 const END_TOLERANCE: f64 = 1e-12;
 
-/// Three-point Gauss-Legendre rule on [-1, 1] (exact for polynomials of
-/// degree 5: the squared gap of a quadratic gap and its first moment).
-const GAUSS: [(f64, f64); 3] = [
-    (-0.774_596_669_241_483_4, 5.0 / 9.0),
-    (0.0, 8.0 / 9.0),
-    (0.774_596_669_241_483_4, 5.0 / 9.0),
+/// Four-point Gauss-Legendre rule on [-1, 1] (exact for polynomials of
+/// degree 7: the squared depth of a quadratic gap times x²).
+const GAUSS: [(f64, f64); 4] = [
+    (-0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
+    (-0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
+    (0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
+    (0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
 ];
 
 /// What the search keeps of one interpenetration region.
@@ -81,22 +87,26 @@ impl<F: Fn(f64) -> f64> GapFunction<'_, F> {
     /// vertical gaps to normal ones there.
     pub fn region(&self, s_min: f64, g_min: f64, cos_delta: f64) -> Region {
         let (lo, hi) = self.level_interval(s_min, 0.0);
+        let m = self.moments(lo, hi, s_min, 0.0);
+        let lateral_curvature = if -g_min >= PROBE_DEPTH {
+            m.curvature(-g_min, cos_delta)
+        } else {
+            self.equivalent_curvature(s_min, g_min, cos_delta)
+        };
         Region {
-            reference: self.centroid(lo, hi, s_min),
-            lateral_curvature: self.equivalent_curvature(s_min, g_min, cos_delta),
+            reference: s_min + m.mean(),
+            lateral_curvature,
         }
     }
 
-    /// `B_eq = ε d cos δ / w²` (1/m) of the candidate whose gap is smallest,
-    /// `g_min`, at `s_min`: `w` the half-width of the interval where the gap
-    /// lies less than `ε d` above `g_min`, `d` its penetration or
-    /// [`PROBE_DEPTH`], whichever is larger.
+    /// `B_eq` (1/m) of a candidate apart from its rail or penetrating it by
+    /// less than [`PROBE_DEPTH`] (smallest gap `g_min` at `s_min`), from the
+    /// region [`PROBE_DEPTH`] above that gap.
     pub fn equivalent_curvature(&self, s_min: f64, g_min: f64, cos_delta: f64) -> f64 {
-        let depth = (-g_min).max(PROBE_DEPTH);
-        let rise = VIRTUAL_PENETRATION * depth;
-        let (a, b) = self.level_interval(s_min, g_min + rise);
-        let half = 0.5 * (b - a);
-        rise * cos_delta / (half * half)
+        let level = g_min + PROBE_DEPTH;
+        let (lo, hi) = self.level_interval(s_min, level);
+        self.moments(lo, hi, s_min, level)
+            .curvature(PROBE_DEPTH, cos_delta)
     }
 
     /// The connected interval around `s_min` where `gap < level`
@@ -144,31 +154,57 @@ impl<F: Fn(f64) -> f64> GapFunction<'_, F> {
         illinois(|s| (self.gap)(s) - level, inside, outside, END_TOLERANCE)
     }
 
-    /// `∫ g² s ds / ∫ g² ds` over [lo, hi]: Gauss on the pieces between the
-    /// samples inside, split at `s_min` too.
-    fn centroid(&self, lo: f64, hi: f64, s_min: f64) -> f64 {
+    /// Moments of the weight `(level - g)²` over [lo, hi] in `x = s - s_min`:
+    /// Gauss on the pieces between the samples inside, split at `s_min`.
+    fn moments(&self, lo: f64, hi: f64, s_min: f64, level: f64) -> Moments {
         let mut cuts = vec![lo, s_min, hi];
-        let first = (lo / self.step).floor() as usize + 1;
-        let mut k = first;
+        let mut k = (lo / self.step).floor() as usize + 1;
         while (k as f64) * self.step < hi {
             cuts.push(k as f64 * self.step);
             k += 1;
         }
         cuts.sort_by(f64::total_cmp);
         cuts.dedup();
-        let (mut w, mut ws) = (0.0, 0.0);
+        let mut m = Moments::default();
         for pair in cuts.windows(2) {
-            let (a, b) = (pair[0], pair[1]);
-            let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-            for (x, weight) in GAUSS {
-                let s = mid + half * x;
-                let g = (self.gap)(s).min(0.0);
-                let v = weight * half * g * g;
-                w += v;
-                ws += v * s;
+            let (mid, half) = (0.5 * (pair[0] + pair[1]), 0.5 * (pair[1] - pair[0]));
+            for (u, weight) in GAUSS {
+                let s = mid + half * u;
+                let d = (level - (self.gap)(s)).max(0.0);
+                let w = weight * half * d * d;
+                let x = s - s_min;
+                m.w += w;
+                m.wx += w * x;
+                m.wxx += w * x * x;
             }
         }
-        if w > 0.0 { ws / w } else { s_min }
+        m
+    }
+}
+
+/// Zeroth, first and second moments of a region's weight.
+#[derive(Debug, Default, Clone, Copy)]
+struct Moments {
+    w: f64,
+    wx: f64,
+    wxx: f64,
+}
+
+impl Moments {
+    /// Mean of x (m), 0 for an empty region.
+    fn mean(&self) -> f64 {
+        if self.w > 0.0 { self.wx / self.w } else { 0.0 }
+    }
+
+    /// `depth cos δ / (7 σ²)` (1/m): the parabola of the same spread.
+    fn curvature(&self, depth: f64, cos_delta: f64) -> f64 {
+        let mean = self.mean();
+        let variance = if self.w > 0.0 {
+            (self.wxx / self.w - mean * mean).max(0.0)
+        } else {
+            0.0
+        };
+        depth * cos_delta / (7.0 * variance)
     }
 }
 
@@ -321,15 +357,15 @@ mod tests {
     }
 
     /// A flat-bottomed (conformal) gap between two steep flanks: the
-    /// equivalent curvature is that of the parabola through the virtual
-    /// region's ends.
+    /// equivalent curvature is that of the parabola with the same spread of
+    /// the squared interpenetration, here recomputed by a fine midpoint sum.
     #[test]
-    fn a_conformal_gap_gets_the_curvature_of_its_flanks() {
+    fn a_conformal_gap_gets_the_parabola_of_its_spread() {
         let step = 2e-4;
-        let (c, half_flat, k) = (0.01, 3e-3, 50.0);
+        let (c, half_flat, k, depth) = (0.01, 3e-3, 50.0, 1e-5);
         let gap = |s: f64| {
             let d = ((s - c).abs() - half_flat).max(0.0);
-            k * d * d - 1e-5 - 1e-3 * (s - c) * (s - c) // slightly concave floor
+            k * d * d - depth - 1e-3 * (s - c) * (s - c) // slightly concave floor
         };
         let samples = sampled(gap, 101, step);
         let f = GapFunction {
@@ -338,14 +374,57 @@ mod tests {
             step,
         };
         let r = f.region(c, gap(c), 1.0);
-        // Virtual level: gap < -0.45e-5; by symmetry the centroid is c.
-        assert!((r.reference - c).abs() < 1e-9);
-        let level = (1.0 - VIRTUAL_PENETRATION) * gap(c);
-        let (a, b) = f.level_interval(c, level);
-        assert!((gap(a) - level).abs() < 1e-15 && (gap(b) - level).abs() < 1e-15);
-        let half = 0.5 * (b - a);
-        let want = VIRTUAL_PENETRATION * 1e-5 / (half * half);
-        assert!((r.lateral_curvature / want - 1.0).abs() < 1e-12);
-        assert!(half > half_flat, "the flat part lies inside the region");
+        assert!((r.reference - c).abs() < 1e-9, "symmetric: {}", r.reference);
+        let (mut w, mut wxx) = (0.0, 0.0);
+        let n = 200_000;
+        for i in 0..n {
+            let s = (i as f64 + 0.5) / n as f64 * 0.02;
+            let d = (-gap(s)).max(0.0);
+            w += d * d;
+            wxx += d * d * (s - c) * (s - c);
+        }
+        let g_min = gap(c) - 1e-3 * half_flat * half_flat; // the floor's lowest point, at its ends
+        let want = -g_min / (7.0 * wxx / w);
+        assert!(
+            (r.lateral_curvature / want - 1.0).abs() < 1e-3,
+            "{} vs {want}",
+            r.lateral_curvature
+        );
+        assert!(r.lateral_curvature > 0.0);
+    }
+
+    /// A quartic-floored gap (flatter than a parabola): as the penetration
+    /// grows the equivalent curvature changes smoothly and stays below the
+    /// curvature at the bottom's rim, as the region's spread says.
+    #[test]
+    fn the_equivalent_curvature_follows_a_growing_region_smoothly() {
+        let step = 2e-4;
+        let c = 0.01;
+        let mut previous: Option<f64> = None;
+        for i in 0..=300 {
+            let depth = 1e-6 * 1.02f64.powi(i);
+            let gap = |s: f64| ((s - c) / 2e-3).powi(4) * 1e-5 - depth;
+            let samples = sampled(gap, 101, step);
+            let f = GapFunction {
+                gap,
+                samples: &samples,
+                step,
+            };
+            let b = f.region(c, -depth, 1.0).lateral_curvature;
+            // For g = K x^4 - d, with h = (d / K)^(1/4) and u = x / h, the
+            // weight d^2 (1 - u^4)^2 gives E[x^2] = h^2 (1/3 - 2/7 + 1/11) /
+            // (1 - 2/5 + 1/9), and B = d / (7 E[x^2]).
+            let h = (depth / 1e-5).powf(0.25) * 2e-3;
+            let ex2 = h * h * (1.0 / 3.0 - 2.0 / 7.0 + 1.0 / 11.0) / (1.0 - 2.0 / 5.0 + 1.0 / 9.0);
+            let want = depth / (7.0 * ex2);
+            assert!(
+                (b / want - 1.0).abs() < 1e-3,
+                "depth {depth}: {b} vs {want}"
+            );
+            if let Some(p) = previous {
+                assert!((b / p - 1.0).abs() < 0.03, "depth {depth}: {p} -> {b}");
+            }
+            previous = Some(b);
+        }
     }
 }
