@@ -225,3 +225,30 @@ fn check_shift(
     }
     Ok(models)
 }
+
+/// Through the conformal band (y = -0.9 .. -0.1 mm) in 0.01 mm steps: the
+/// elastic pose solves at every shift and its height changes by at most
+/// 1.5 um per step (the equivalent ellipse varies continuously with the
+/// pose; a width taken from a level set of the gap jumped, and the pose
+/// failed at -0.48 mm).
+#[test]
+fn the_elastic_pose_is_continuous_through_the_conformal_band() {
+    let geo = benchmark_geometry();
+    let material = derail_contact::Elastic::STEEL;
+    let mut previous: Option<f64> = None;
+    for i in -90..=-10 {
+        let y = i as f64 * 1e-5;
+        let pose = geo
+            .loaded_pose(y, 0.0024 * y * 1e3, 10_000.0, &material)
+            .unwrap_or_else(|e| panic!("y = {:.2} mm: {e}", y * 1e3));
+        if let Some(z) = previous {
+            assert!(
+                (pose.z - z).abs() < 1.5e-6,
+                "y = {:.2} mm: z jumps by {:.2} um",
+                y * 1e3,
+                (pose.z - z) * 1e6
+            );
+        }
+        previous = Some(pose.z);
+    }
+}
