@@ -159,7 +159,7 @@ pub struct ContactPoint {
     /// Lateral relative curvature of the parabola whose interpenetration
     /// has the same spread as this candidate's (1/m; `patch.rs`; measured 1 um
     /// below the smallest gap for a candidate apart from its rail). `None`
-    /// only where a search does not provide it.
+    /// for a candidate more than 1 mm from its rail.
     pub equivalent_lateral_curvature: Option<f64>,
 }
 

@@ -53,7 +53,7 @@ use crate::roots::illinois;
 pub const PROBE_DEPTH: f64 = 1e-6;
 
 /// Ends of a region are located to this (m of arc).
-const END_TOLERANCE: f64 = 1e-12;
+const END_TOLERANCE: f64 = 1e-10;
 
 /// Four-point Gauss-Legendre rule on [-1, 1] (exact for polynomials of
 /// degree 7: the squared depth of a quadratic gap times x²).

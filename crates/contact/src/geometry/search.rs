@@ -9,6 +9,12 @@ use crate::roots::illinois;
 
 /// Sampling step of the wheel profile in the direct search (m of arc).
 const SEARCH_STEP: f64 = 2e-4;
+/// Candidates apart from their rail by more than this (m) get no equivalent
+/// curvature (their patch law is Hertz at the local curvatures until a
+/// search nearer contact provides it): 1 mm, beyond the 0.4 mm within which
+/// the dynamic model holds candidates between lookups. It saves the
+/// region's integrals on the far candidates a full search returns.
+const EQUIVALENT_REACH: f64 = 1e-3;
 /// Humps lower than this between two minima do not separate them (m).
 const MERGE_HUMP: f64 = 1e-6;
 
@@ -55,8 +61,8 @@ impl WheelsetGeometry {
                 let cos_delta = deepest.contact_angle.cos();
                 let g_min = deepest.separation / cos_delta;
                 if deepest.separation >= 0.0 {
-                    let b = function.equivalent_curvature(s_min, g_min, cos_delta);
-                    deepest.equivalent_lateral_curvature = Some(b);
+                    deepest.equivalent_lateral_curvature = (deepest.separation <= EQUIVALENT_REACH)
+                        .then(|| function.equivalent_curvature(s_min, g_min, cos_delta));
                     return Some(deepest);
                 }
                 let region = function.region(s_min, g_min, cos_delta);
