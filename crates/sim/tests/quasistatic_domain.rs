@@ -318,7 +318,12 @@ fn an_xq_reached_only_near_the_peak_converges() {
         let model = ClimbModel::new(config).unwrap();
         let geom = model.critical_geometry(aoa_mrad * 1e-3, None).unwrap();
         let p = model.solve_single_contact(&geom, xq);
-        assert_eq!(p.status, PointStatus::Converged, "{flange_deg} deg: {:?}", p.detail);
+        assert_eq!(
+            p.status,
+            PointStatus::Converged,
+            "{flange_deg} deg: {:?}",
+            p.detail
+        );
         assert!((p.state.unwrap().xq - xq).abs() < 1e-8);
     }
 }
