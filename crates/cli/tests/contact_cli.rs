@@ -29,6 +29,16 @@ fn reference(name: &str) -> String {
     p.to_string_lossy().into_owned()
 }
 
+/// `derail contact geometry` on the Manchester benchmark profiles, then `args`.
+fn benchmark_geometry(args: &[&str]) -> Output {
+    let (wheel, rail) = (
+        reference("MBench_S1002_v3.prw"),
+        reference("MBench_UIC60_v3.prr"),
+    );
+    let head = ["contact", "geometry", "--wheel", &wheel, "--rail", &rail];
+    derail(&[&head[..], args].concat())
+}
+
 fn json(o: &Output) -> serde_json::Value {
     serde_json::from_str(&stdout(o)).expect("JSON output")
 }
@@ -156,13 +166,7 @@ fn creep_linear_and_polach_signs() {
 fn geometry_csv_finds_the_benchmark_flange_contact() {
     let dir = tempfile::tempdir().unwrap();
     let svg = dir.path().join("points.svg");
-    let out = stdout(&derail(&[
-        "contact",
-        "geometry",
-        "--wheel",
-        &reference("MBench_S1002_v3.prw"),
-        "--rail",
-        &reference("MBench_UIC60_v3.prr"),
+    let out = stdout(&benchmark_geometry(&[
         "--y",
         "-7:-7:1",
         "--yaw-per-mm",
@@ -288,13 +292,7 @@ fn bad_input_exits_2_and_names_the_problem() {
 /// conformal patch of the right wheel at -0.5 mm is an equivalent ellipse.
 #[test]
 fn geometry_solves_the_conformal_shifts() {
-    let out = stdout(&derail(&[
-        "contact",
-        "geometry",
-        "--wheel",
-        &reference("MBench_S1002_v3.prw"),
-        "--rail",
-        &reference("MBench_UIC60_v3.prr"),
+    let out = stdout(&benchmark_geometry(&[
         "--y",
         "-1:0:0.1",
         "--yaw-per-mm",
@@ -339,17 +337,7 @@ fn geometry_solves_the_conformal_shifts() {
 /// shifts are still written and the command succeeds (with a warning).
 #[test]
 fn a_shift_without_a_pose_does_not_kill_the_table() {
-    let o = derail(&[
-        "contact",
-        "geometry",
-        "--wheel",
-        &reference("MBench_S1002_v3.prw"),
-        "--rail",
-        &reference("MBench_UIC60_v3.prr"),
-        "--y",
-        "30:60:30",
-        "--csv",
-    ]);
+    let o = benchmark_geometry(&["--y", "30:60:30", "--csv"]);
     let out = stdout(&o);
     let lines: Vec<&str> = out.lines().collect();
     assert!(

@@ -29,9 +29,10 @@
 //!
 //! * `r >= 1/2` ([`HERTZ_FRACTION`]): Hertz at the local `B`. Every tread
 //!   and flange patch of the Manchester benchmark at CONTACT's
-//!   whole-millimetre poses has `r >= 0.91`, and no loaded patch of the
-//!   parametric presets between -10 and 10 mm of shift falls below 1/2, so
-//!   the validated Hertzian results (`docs/validation.md`) are unchanged;
+//!   whole-millimetre poses has `r >= 0.91`, and no patch of the parametric
+//!   presets' static elastic poses (49-150 kN per wheel, -10 to 10 mm of
+//!   shift) falls below 1/2, so the validated Hertzian results
+//!   (`docs/validation.md`) are unchanged;
 //! * `r <= 1/4` ([`EQUIVALENT_FRACTION`], conformal `B <= 0` included):
 //!   the equivalent ellipse;
 //! * in between a smooth blend, so that the law is continuous in the pose
