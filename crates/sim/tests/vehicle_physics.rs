@@ -38,7 +38,13 @@ fn static_k_of_the_leading_axle_is_the_requested_one() {
         // K is set with liners and air-spring heights, not the loads.
         let s = st.settings;
         if k == 1.0 {
-            assert!(s.liners.iter().flatten().all(|&t| t == 0.0));
+            // No liner but for rounding: the left and right contact points
+            // are integrals summed in mirrored order.
+            assert!(
+                s.liners.iter().flatten().all(|&t| t.abs() < 1e-6),
+                "K = 1 with liners {:?} m",
+                s.liners
+            );
         } else {
             assert!(s.liners[0][0] > 0.0 && s.liners[1][1] == s.liners[0][0]);
             assert!(s.air_heights[0][0] > 0.0 && s.air_heights[1][1] == s.air_heights[0][0]);

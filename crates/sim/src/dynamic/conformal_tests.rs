@@ -54,7 +54,7 @@ fn a_conformal_patch_is_loaded_through_the_dynamic_contact_path() {
         CreepMethod::Polach(Polach),
     ] {
         let world = ContactWorld {
-            table: &table,
+            lookup: &table,
             geometry: &geometry,
             law: &law,
             shape_grid: true,
@@ -64,6 +64,7 @@ fn a_conformal_patch_is_loaded_through_the_dynamic_contact_path() {
             speed,
             yaw,
             yaw_sin_cos: yaw.sin_cos(),
+            yaw_rate: 0.0,
             flange_split: 35f64.to_radians(),
         };
         let mut cache = ContactCache::new(RefreshTolerance::EVERY_STEP);
