@@ -15,10 +15,8 @@
 mod settings;
 
 use derail_criteria::{
-    Evaluation, Ratio, Record, Subject, WheelChannels, WheelResult, WindowSpec, WindowValue,
-    axle_sum, derailment_quotient,
-    evaluation::{ChainResult, FilterUsed},
-    position::running_distance,
+    ChainResult, Evaluation, FilterUsed, Ratio, Record, Subject, WheelChannels, WheelResult,
+    WindowSpec, WindowValue, axle_sum, derailment_quotient, running_distance,
 };
 use derail_report::decimate::{Blocks, Decimated, Samples, Scaled, blocks_by, decimate_blocks_by};
 use derail_report::{
@@ -256,7 +254,7 @@ fn mean_series(spec: &WindowSpec, means: &[derail_criteria::WindowMean]) -> Mean
 /// The stretches where the wheel is unloaded (`unloaded[i]`), each edge
 /// where the wheel load crosses `q_eps`: linear interpolation of
 /// `Q - q_eps` between the two samples that straddle the change, as the run
-/// detector of `derail_criteria::duration` does. When `q_eps` is unknown, or
+/// definition of `derail_criteria::exceedance_runs` does. When `q_eps` is unknown, or
 /// the record's Q does not cross there (a filtered chain decides on filtered
 /// Q), the edge is the midpoint between the samples.
 pub fn unloaded_spans(

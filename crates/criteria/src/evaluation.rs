@@ -2,17 +2,17 @@
 //! `summary.json`, `events.csv` and the derived series need. Undefined values
 //! are `None` (or an explicit state), never NaN.
 
-use crate::criteria_set::{Comparison, Confidence, Labels, LimitSense, Quantity};
-use crate::duration::{Run, RunSummary};
-use crate::filter::{FilterSpec, Sos};
-use crate::indices::{Ratio, UnloadedThreshold};
-use crate::position::PositionSource;
+use crate::sets::criteria_set::{Comparison, Confidence, Labels, LimitSense, Quantity};
+use crate::formulas::duration::{Run, RunSummary};
+use crate::formulas::filter::{FilterSpec, Sos};
+use crate::formulas::indices::{Ratio, UnloadedThreshold};
+use crate::formulas::position::PositionSource;
 use crate::record::WheelId;
-use crate::sections::ZoneSections;
-use crate::signal_pass::SignalResult;
-use crate::unbalance::StaticLoadSource;
+use crate::sets::sections::ZoneSections;
+use crate::engine::signal_pass::SignalResult;
+use crate::formulas::unbalance::StaticLoadSource;
 use crate::vehicle::Bogie;
-use crate::window::{WindowMean, WindowSpec, WindowSummary};
+use crate::formulas::window::{WindowMean, WindowSpec, WindowSummary};
 
 /// A maximum at one sample.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -77,7 +77,7 @@ impl WheelResult {
     pub fn yq_smv_max(&self) -> Option<f64> {
         self.windows
             .iter()
-            .find(|w| w.spec.domain == crate::window::Domain::Distance)
+            .find(|w| w.spec.domain == crate::formulas::window::Domain::Distance)
             .or(self.windows.first())
             .and_then(|w| w.max.map(|m| m.mean))
     }

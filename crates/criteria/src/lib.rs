@@ -42,73 +42,44 @@
 //! it separately), and counts as time above the limit in runs (paper section
 //! 4.2.2 (3)).
 
-mod chain;
-mod chain_task;
 pub mod convention;
-pub mod criteria_set;
-pub mod duration;
+pub mod engine;
 pub mod error;
-pub mod evaluate;
 pub mod evaluation;
-pub mod filter;
-mod filter_avx512;
-mod filter_bank;
-mod filter_stream;
-pub mod indices;
-mod judge_runs;
-mod judge_zones;
-mod kernel;
-mod lanes;
-mod lanes_avx512;
-pub mod limit_rule;
-pub mod limits;
-mod margin_runs;
-mod merge;
-mod plan;
-mod plan_signals;
-pub mod position;
-pub mod quantity;
+pub mod formulas;
+pub mod judge;
+pub mod pipeline;
 pub mod record;
-pub mod sections;
-mod set_check;
-mod set_toml;
-pub mod signal_pass;
-pub mod signals;
-mod sliding;
-pub mod statistic;
-pub mod unbalance;
+pub mod sets;
 pub mod vehicle;
-mod verdict;
-pub mod window;
-pub mod zones;
 
-pub use criteria_set::{
+pub use sets::criteria_set::{
     Comparison, Confidence, CriteriaSet, Criterion, DurationRule, LimitSense, UnloadedPolicy,
     builtin_names,
 };
-pub use duration::{Run, RunPeak, RunSummary, exceedance_runs};
+pub use formulas::duration::{Run, RunPeak, RunSummary, exceedance_runs};
 pub use error::{CriteriaError, Result, SetsError};
-pub use evaluate::{EvalConfig, evaluate, evaluate_sets};
+pub use pipeline::{EvalConfig, evaluate, evaluate_sets};
 pub use evaluation::{
     AxleResult, ChainResult, ConfigUsed, Evaluation, Event, FilterUsed, SamplePeak, SetInfo,
     Skipped, StaticLoadOrigin, Subject, Unbalance, Verdict, WheelResult, WheelRuns, WheelSeries,
 };
-pub use filter::{FilterSpec, Sos, butterworth_lowpass};
-pub use indices::{Ratio, UnloadedThreshold, axle_sum, derailment_quotient, wheel_load_reduction};
-pub use limit_rule::{FlangeStep, LimitRule, WheelLoadReductionLimit, ZoneLimit};
-pub use limits::{
+pub use formulas::filter::{FilterSpec, Sos, butterworth_lowpass};
+pub use formulas::indices::{Ratio, UnloadedThreshold, axle_sum, derailment_quotient, wheel_load_reduction};
+pub use sets::limit_rule::{FlangeStep, LimitRule, WheelLoadReductionLimit, ZoneLimit};
+pub use formulas::limits::{
     FlangeClimbCase, lambda_non_flanging, nadal, weinstock, wheel_load_reduction_limit,
 };
-pub use position::PositionSource;
-pub use quantity::{Labels, Quantity, Scope};
+pub use formulas::position::{PositionSource, running_distance};
+pub use sets::quantity::{Labels, Quantity, Scope};
 pub use record::{AuxChannel, Position, Record, Side, WheelChannels, WheelId};
-pub use sections::{Section, TrackSection, ZoneSections};
-pub use signal_pass::{SignalResult, SignalRuns};
-pub use signals::SignalSubject;
-pub use statistic::{PercentileMethod, Statistic, ZoneStatistic, percentile};
-pub use unbalance::{StaticLoadSource, unbalance_ratio};
+pub use sets::sections::{Section, TrackSection, ZoneSections};
+pub use engine::signal_pass::{SignalResult, SignalRuns};
+pub use engine::signals::SignalSubject;
+pub use formulas::statistic::{PercentileMethod, Statistic, ZoneStatistic, percentile};
+pub use formulas::unbalance::{StaticLoadSource, unbalance_ratio};
 pub use vehicle::Bogie;
-pub use window::{
+pub use formulas::window::{
     Domain, Reducer, WindowMean, WindowPeak, WindowSpec, WindowSummary, WindowValue, sliding_mean,
 };
-pub use zones::{Condition, ZoneDef};
+pub use sets::zones::{Condition, ZoneDef};

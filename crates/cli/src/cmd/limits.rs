@@ -6,7 +6,7 @@
 
 use super::Outcome;
 use anyhow::{Context, Result, bail};
-use derail_criteria::limits::{self, FlangeClimbCase};
+use derail_criteria::{FlangeClimbCase, nadal, weinstock, wheel_load_reduction_limit};
 
 #[derive(clap::Args)]
 pub struct LimitsArgs {
@@ -105,7 +105,7 @@ fn parse_slope(s: &str) -> Result<f64, String> {
 pub fn run(args: LimitsArgs) -> Result<Outcome> {
     match args.limit {
         Limit::Nadal(a) => {
-            let v = limits::nadal(a.flange_angle.to_radians(), a.mu)?;
+            let v = nadal(a.flange_angle.to_radians(), a.mu)?;
             print_value(
                 "nadal",
                 v,
@@ -114,7 +114,7 @@ pub fn run(args: LimitsArgs) -> Result<Outcome> {
             );
         }
         Limit::Weinstock(a) => {
-            let v = limits::weinstock(a.flange_angle.to_radians(), a.mu)?;
+            let v = weinstock(a.flange_angle.to_radians(), a.mu)?;
             print_value(
                 "weinstock",
                 v,
@@ -143,7 +143,7 @@ fn run_dq(d: DqArgs) -> Result<()> {
         mu_tread: mu_r,
         fy_over_w,
     };
-    let v = limits::wheel_load_reduction_limit(&case)?;
+    let v = wheel_load_reduction_limit(&case)?;
     let inputs = [
         ("flange_angle_deg", d.flange_angle),
         ("tread_slope", d.tread_slope),

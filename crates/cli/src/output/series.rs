@@ -6,7 +6,7 @@
 
 use super::{Run, Sink};
 use anyhow::{Context, Result};
-use derail_criteria::position::running_distance;
+use derail_criteria::running_distance;
 use derail_criteria::{Ratio, WindowValue};
 use std::path::PathBuf;
 

@@ -6,8 +6,8 @@
 //! uses `derail_criteria` and `derail_report`.
 
 use derail_criteria::{
-    Evaluation, StaticLoadOrigin, StaticLoadSource, UnloadedThreshold, WindowSpec,
-    evaluation::FilterUsed, position::PositionSource,
+    Evaluation, FilterUsed, PositionSource, StaticLoadOrigin, StaticLoadSource,
+    UnloadedThreshold, WindowSpec,
 };
 use derail_report::SetDescription;
 

@@ -2,7 +2,7 @@
 //! of Figs. 2 and 3, from `derail-criteria` (paper eqs. (1) and (2)).
 
 use super::geometry::CriticalGeometry;
-use derail_criteria::limits::{FlangeClimbCase, nadal, wheel_load_reduction_limit};
+use derail_criteria::{FlangeClimbCase, nadal, wheel_load_reduction_limit};
 
 /// Nadal's limit and eq. (2) for one point; `None` where the formula has no
 /// value (eq. (2) in the single-contact analysis, or outside its domain).

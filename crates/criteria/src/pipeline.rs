@@ -17,24 +17,24 @@ use rayon::prelude::*;
 use std::borrow::Cow;
 use std::collections::BTreeMap;
 
-use crate::chain::{ChainInputs, run_chains, window_grids};
-use crate::criteria_set::{CriteriaSet, Quantity};
+use crate::engine::chain::{ChainInputs, run_chains, window_grids};
+use crate::sets::criteria_set::{CriteriaSet, Quantity};
 use crate::error::{CriteriaError, Result, SetsError};
 use crate::evaluation::{
     ChainResult, ConfigUsed, Evaluation, SetInfo, StaticLoadOrigin, Unbalance,
 };
-use crate::indices::UnloadedThreshold;
-use crate::merge::{SeriesShare, merge, project};
-use crate::plan::{Context, axle_wheels, plan};
-use crate::position::{running_distance, speed};
+use crate::formulas::indices::UnloadedThreshold;
+use crate::engine::merge::{SeriesShare, merge, project};
+use crate::engine::plan::{Context, axle_wheels, plan};
+use crate::formulas::position::{running_distance, speed};
 use crate::record::{Record, WheelChannels};
-use crate::sections::{Track, TrackSection};
-use crate::signals::SignalInputs;
-use crate::unbalance::{
+use crate::sets::sections::{Track, TrackSection};
+use crate::engine::signals::SignalInputs;
+use crate::formulas::unbalance::{
     StaticLoadSource, mean_over, stationary_stretch, stretch_samples, unbalance_ratio,
 };
 use crate::vehicle::{Bogie, StaticLoads};
-use crate::verdict::judge;
+use crate::judge::verdict::judge;
 
 /// How to evaluate, beyond what the criteria set says.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -213,7 +213,7 @@ pub fn evaluate_sets(
 /// `smv.parquet` and the report's mean charts); the last of these takes the
 /// series, the others copy them, the rest get none.
 fn series_shares(
-    plans: &[crate::plan::Plan],
+    plans: &[crate::engine::plan::Plan],
     map: &[Vec<usize>],
     chains: usize,
 ) -> Vec<Vec<SeriesShare>> {
@@ -254,10 +254,10 @@ fn series_shares(
 #[allow(clippy::too_many_arguments)]
 fn assemble(
     set: &CriteriaSet,
-    plan: &crate::plan::Plan,
+    plan: &crate::engine::plan::Plan,
     record: &Record,
     config: &EvalConfig,
-    position: crate::position::PositionSource,
+    position: crate::formulas::position::PositionSource,
     chains: Vec<ChainResult>,
     known_k: &[(u32, Unbalance)],
     (verdicts, skipped): (
@@ -279,7 +279,7 @@ fn assemble(
     let uses_bogies = set
         .criteria
         .iter()
-        .any(|c| c.quantity.scope() == crate::criteria_set::Scope::TruckSide);
+        .any(|c| c.quantity.scope() == crate::sets::criteria_set::Scope::TruckSide);
     Evaluation {
         set: SetInfo {
             name: set.name.clone(),

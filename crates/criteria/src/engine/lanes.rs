@@ -155,7 +155,7 @@ pub(crate) fn ratios(
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
         // SAFETY: the processor supports AVX-512F (checked above).
-        return unsafe { crate::lanes_avx512::ratios(y, q, eps, unloaded, out) };
+        return unsafe { crate::engine::lanes_avx512::ratios(y, q, eps, unloaded, out) };
     }
     if !divide_checked(y, q, out) {
         return None;
@@ -169,7 +169,7 @@ pub(crate) fn abs_sums(l: &[f64], r: &[f64], out: &mut [f64]) -> (f64, usize) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
         // SAFETY: the processor supports AVX-512F (checked above).
-        return unsafe { crate::lanes_avx512::abs_sums(l, r, out) };
+        return unsafe { crate::engine::lanes_avx512::abs_sums(l, r, out) };
     }
     abs_sums_portable(l, r, out)
 }

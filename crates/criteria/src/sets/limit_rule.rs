@@ -2,7 +2,7 @@
 //! set, and how it becomes a number for one wheel or axle.
 
 use crate::error::{CriteriaError, Result};
-use crate::limits::{FlangeClimbCase, nadal, weinstock, wheel_load_reduction_limit};
+use crate::formulas::limits::{FlangeClimbCase, nadal, weinstock, wheel_load_reduction_limit};
 use crate::record::WheelChannels;
 
 /// A limit value, constant or computed from the vehicle.

@@ -1,11 +1,11 @@
 //! What serde cannot check in a criterion: usable limits, windows, filters
 //! and durations, and which processing and limits each quantity takes.
 
-use crate::criteria_set::{Criterion, LimitSense, Quantity};
-use crate::filter::{FilterSpec, MAX_ORDER};
-use crate::limit_rule::LimitRule;
-use crate::statistic::Statistic;
-use crate::window::Reducer;
+use crate::sets::criteria_set::{Criterion, LimitSense, Quantity};
+use crate::formulas::filter::{FilterSpec, MAX_ORDER};
+use crate::sets::limit_rule::LimitRule;
+use crate::formulas::statistic::Statistic;
+use crate::formulas::window::Reducer;
 
 /// Why the criterion cannot be evaluated, if it cannot.
 pub(crate) fn criterion_problem(c: &Criterion) -> Option<String> {
@@ -28,7 +28,7 @@ pub(crate) fn criterion_problem(c: &Criterion) -> Option<String> {
     if let Some(p) = c.statistic.problem() {
         return Some(p);
     }
-    if let crate::statistic::ZoneStatistic::MeanPlusKSigma(k) = c.zone_statistic
+    if let crate::formulas::statistic::ZoneStatistic::MeanPlusKSigma(k) = c.zone_statistic
         && !(k.is_finite() && k >= 0.0)
     {
         return Some(format!("mean_plus_k_sigma k = {k} must be finite and >= 0"));

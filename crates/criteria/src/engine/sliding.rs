@@ -1,11 +1,11 @@
-//! The streaming sliding-mean accumulator behind [`crate::window`]: the
+//! The streaming sliding-mean accumulator behind [`crate::formulas::window`]: the
 //! window grid shared by all wheels, the per-wheel running integrals, and the
 //! sums between window edges (see the definition in `window.rs`).
 
 use std::collections::VecDeque;
 
 use crate::error::{CriteriaError, Result};
-use crate::window::{WindowMean, WindowPeak, WindowSpec, WindowSummary, WindowValue};
+use crate::formulas::window::{WindowMean, WindowPeak, WindowSpec, WindowSummary, WindowValue};
 
 /// The value marking an unloaded sample in [`SlidingMean::feed`]: below
 /// every finite Y/Q, and it makes the sum of an interval's end values `-inf`.

@@ -6,17 +6,17 @@
 
 use std::collections::BTreeMap;
 
-use crate::criteria_set::{CriteriaSet, Criterion, Quantity};
+use crate::sets::criteria_set::{CriteriaSet, Criterion, Quantity};
 use crate::error::{CriteriaError, Result};
 use crate::evaluation::{Skipped, Unbalance};
-use crate::filter::FilterSpec;
-use crate::indices::checked_q0;
-use crate::limit_rule::LimitAt;
+use crate::formulas::filter::FilterSpec;
+use crate::formulas::indices::checked_q0;
+use crate::sets::limit_rule::LimitAt;
 use crate::record::{Record, Side, WheelChannels};
-use crate::sections::{Track, ZoneSections};
-use crate::signal_pass::SignalPlan;
-use crate::signals::SignalInputs;
-use crate::window::{Domain, WindowSpec};
+use crate::sets::sections::{Track, ZoneSections};
+use crate::engine::signal_pass::SignalPlan;
+use crate::engine::signals::SignalInputs;
+use crate::formulas::window::{Domain, WindowSpec};
 
 /// What a criterion is judged for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -146,7 +146,7 @@ pub(crate) fn zone_unjudged(c: &Criterion, zs: &ZoneSections) -> Option<String> 
             zs.zone, zs.condition
         ));
     }
-    if let crate::statistic::ZoneStatistic::MeanPlusKSigma(_) = c.zone_statistic
+    if let crate::formulas::statistic::ZoneStatistic::MeanPlusKSigma(_) = c.zone_statistic
         && n < 2
     {
         return Some(format!(
@@ -206,7 +206,7 @@ fn build_zones(
     set: &CriteriaSet,
     cx: &Context,
 ) -> (Vec<ZoneSections>, Vec<(String, bool, String)>) {
-    let mut ok: Vec<&crate::zones::ZoneDef> = Vec::new();
+    let mut ok: Vec<&crate::sets::zones::ZoneDef> = Vec::new();
     let mut failed = Vec::new();
     for name in set.criteria.iter().flat_map(|c| c.zone_names()) {
         let Some(def) = set.zone(name) else { continue };
@@ -276,9 +276,9 @@ fn plan_one<'a>(
             .map(|&z| Some((z, all_zones[z].zone.as_str())))
             .collect()
     };
-    if crate::plan_signals::is_derived(c) {
+    if crate::engine::plan_signals::is_derived(c) {
         let chain = chain_for(chains, c.filter);
-        let limits = crate::plan_signals::plan_signals(c, cx, &mut chains[chain], &zone_names)?;
+        let limits = crate::engine::plan_signals::plan_signals(c, cx, &mut chains[chain], &zone_names)?;
         return Ok(Planned {
             criterion: c,
             chain: Some(chain),

@@ -4,7 +4,7 @@
 use std::borrow::Cow;
 
 use crate::error::{CriteriaError, Result};
-use crate::lanes;
+use crate::engine::lanes;
 use crate::record::{Position, Record};
 
 /// Where the running distance of an evaluation came from.

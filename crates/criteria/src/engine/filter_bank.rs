@@ -25,7 +25,7 @@
 use rayon::prelude::*;
 
 use crate::error::{CriteriaError, Result};
-use crate::filter::Sos;
+use crate::formulas::filter::Sos;
 
 /// Channels per group: two 4-lane AVX2 vectors, enough independent work to
 /// hide the latency of the recursion.
@@ -237,7 +237,7 @@ fn bank<const S: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::filter::butterworth_lowpass;
+    use crate::formulas::filter::butterworth_lowpass;
 
     fn signal(n: usize, k: usize) -> Vec<f64> {
         (0..n)

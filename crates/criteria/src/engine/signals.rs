@@ -16,9 +16,9 @@
 //! way. The truck-side L/V is a ratio of sums, unloaded (explicitly, never
 //! divided) when the whole side is lifted.
 
-use crate::criteria_set::Quantity;
+use crate::sets::criteria_set::Quantity;
 use crate::error::{CriteriaError, Result};
-use crate::indices::checked_q0;
+use crate::formulas::indices::checked_q0;
 use crate::record::{Record, Side, WheelId};
 use crate::vehicle::{Bogie, StaticLoads};
 
@@ -93,7 +93,7 @@ impl SignalInputs<'_> {
 
     /// The subjects of `quantity` in the record, in order.
     pub fn subjects(&self, quantity: Quantity, criterion: &str) -> Result<Vec<SignalSubject>> {
-        use crate::criteria_set::Scope;
+        use crate::sets::criteria_set::Scope;
         Ok(match quantity.scope() {
             Scope::Wheel => self
                 .record

@@ -14,14 +14,14 @@
 //! of the lanes; the unit tests compare both paths on blocks with unloaded,
 //! infinite and NaN samples.
 //!
-//! [`lanes::mask_unloaded`]: crate::lanes::mask_unloaded
+//! [`lanes::mask_unloaded`]: crate::engine::lanes::mask_unloaded
 
 #![cfg(target_arch = "x86_64")]
 
 use std::arch::x86_64::*;
 
 /// `out = y / q`, replaced by `unloaded` where `q <= eps`, as
-/// [`crate::lanes::divide_checked`] then [`crate::lanes::mask_unloaded`]:
+/// [`crate::engine::lanes::divide_checked`] then [`crate::engine::lanes::mask_unloaded`]:
 /// the largest value after masking, the smallest Q and the unloaded count;
 /// `None` if any input is not finite (`x * 0` is NaN exactly for infinities
 /// and NaN).
@@ -80,7 +80,7 @@ pub(crate) fn ratios(
 }
 
 /// `out = |l| + |r|` where neither is `-inf`, else `-inf`, as
-/// [`crate::lanes::abs_sums_portable`]: the largest sum and the count of samples
+/// [`crate::engine::lanes::abs_sums_portable`]: the largest sum and the count of samples
 /// with an unloaded side.
 #[target_feature(enable = "avx512f")]
 pub(crate) fn abs_sums(l: &[f64], r: &[f64], out: &mut [f64]) -> (f64, usize) {
@@ -124,7 +124,7 @@ pub(crate) fn abs_sums(l: &[f64], r: &[f64], out: &mut [f64]) -> (f64, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lanes;
+    use crate::engine::lanes;
 
     fn block(n: usize) -> (Vec<f64>, Vec<f64>) {
         let y: Vec<f64> = (0..n).map(|i| ((i * 7919) % 211) as f64 - 100.0).collect();

@@ -27,12 +27,12 @@
 use std::collections::HashSet;
 
 use crate::error::{CriteriaError, Result};
-use crate::filter::FilterSpec;
-use crate::limit_rule::LimitRule;
-pub use crate::quantity::{Labels, Quantity, Scope};
-pub use crate::statistic::{PercentileMethod, Statistic, ZoneStatistic};
-use crate::window::{Domain, WindowSpec};
-use crate::zones::ZoneDef;
+use crate::formulas::filter::FilterSpec;
+use crate::sets::limit_rule::LimitRule;
+pub use crate::sets::quantity::{Labels, Quantity, Scope};
+pub use crate::formulas::statistic::{PercentileMethod, Statistic, ZoneStatistic};
+use crate::formulas::window::{Domain, WindowSpec};
+use crate::sets::zones::ZoneDef;
 
 /// How sure the values of a set are (`docs/presets-sources.md` §0).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -206,8 +206,8 @@ pub enum UnloadedPolicy {
 /// One criterion of a set.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(
-    from = "crate::set_toml::CriterionToml",
-    into = "crate::set_toml::CriterionToml"
+    from = "crate::sets::criterion_toml::CriterionToml",
+    into = "crate::sets::criterion_toml::CriterionToml"
 )]
 pub struct Criterion {
     /// Unique within its set (e.g. `yq_t0`).
@@ -275,8 +275,8 @@ impl Criterion {
         }
         if let Some(w) = self.window {
             let reducer = match w.reducer {
-                crate::window::Reducer::Mean => "mean",
-                crate::window::Reducer::Rms => "rms",
+                crate::formulas::window::Reducer::Mean => "mean",
+                crate::formulas::window::Reducer::Rms => "rms",
             };
             parts.push(format!(
                 "{} {} {reducer} / {} {} steps",
@@ -392,7 +392,7 @@ impl CriteriaSet {
         };
         let plain: toml::Table = toml::from_str(text).map_err(toml_err)?;
         let set: CriteriaSet = if plain.contains_key("extends") {
-            let table = crate::set_toml::resolve_extends(text, origin, Self::builtin_source)?;
+            let table = crate::sets::criterion_toml::resolve_extends(text, origin, Self::builtin_source)?;
             toml::Value::Table(table).try_into().map_err(toml_err)?
         } else {
             // From the text, so that errors keep their line numbers.
@@ -458,7 +458,7 @@ impl CriteriaSet {
             if !seen.insert(c.id.as_str()) {
                 return Err(set_err(format!("criterion id `{}` appears twice", c.id)));
             }
-            let problem = crate::set_check::criterion_problem(c).or_else(|| {
+            let problem = crate::sets::check::criterion_problem(c).or_else(|| {
                 c.zone_names()
                     .into_iter()
                     .find(|z| !zones.contains(z))

@@ -5,19 +5,19 @@
 
 use std::collections::BTreeMap;
 
-use crate::criteria_set::{
+use crate::sets::criteria_set::{
     Comparison, CriteriaSet, Criterion, LimitSense, Quantity, UnloadedPolicy,
 };
 use crate::error::{CriteriaError, Result};
 use crate::evaluation::{ChainResult, Skipped, Subject, Unbalance, Verdict, WheelResult};
-use crate::judge_runs::{judge_inverse_time, judge_runs, wheel_runs};
-use crate::judge_zones::{sections_with_windows, zone_value};
-use crate::limit_rule::LimitRule;
-use crate::plan::{Limit, Plan, Planned, Target, zone_unjudged};
+use crate::judge::runs::{judge_inverse_time, judge_runs, wheel_runs};
+use crate::judge::zones::{sections_with_windows, zone_value};
+use crate::sets::limit_rule::LimitRule;
+use crate::engine::plan::{Limit, Plan, Planned, Target, zone_unjudged};
 use crate::record::WheelId;
-use crate::signal_pass::SignalResult;
-use crate::signals::SignalSubject;
-use crate::window::{Domain, WindowMean};
+use crate::engine::signal_pass::SignalResult;
+use crate::engine::signals::SignalSubject;
+use crate::formulas::window::{Domain, WindowMean};
 
 /// The parts of a verdict that depend on the quantity.
 pub(crate) struct Judgement {
@@ -60,9 +60,9 @@ impl Judgement {
 /// (see [`sections_with_windows`]).
 /// Why `c` has nothing to judge in zone `z` from its windows `values`.
 fn too_few_windows(
-    c: &crate::criteria_set::Criterion,
-    values: &[crate::window::WindowMean],
-    z: &crate::sections::ZoneSections,
+    c: &crate::sets::criteria_set::Criterion,
+    values: &[crate::formulas::window::WindowMean],
+    z: &crate::sets::sections::ZoneSections,
 ) -> Option<String> {
     let n = sections_with_windows(values, c.window.expect("zones have a window").domain, z);
     match c.zone_statistic {
@@ -70,7 +70,7 @@ fn too_few_windows(
             "zone {} ({}): no window of the criterion lies in the record's sections there",
             z.zone, z.condition
         )),
-        crate::statistic::ZoneStatistic::MeanPlusKSigma(_) if n < 2 => Some(format!(
+        crate::formulas::statistic::ZoneStatistic::MeanPlusKSigma(_) if n < 2 => Some(format!(
             "zone {} ({}): only {n} section holds a window of the criterion; the one-dimensional method needs at least 2",
             z.zone, z.condition
         )),

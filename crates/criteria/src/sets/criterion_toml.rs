@@ -17,14 +17,14 @@
 //! replaces the base criterion of the same `id` or is appended; each
 //! `[[zone]]` replaces the base zone of the same `name` or is appended.
 
-use crate::criteria_set::{
+use crate::sets::criteria_set::{
     Comparison, Confidence, Criterion, DurationRule, LimitSense, Quantity, UnloadedPolicy,
 };
 use crate::error::{CriteriaError, Result};
-use crate::filter::FilterSpec;
-use crate::limit_rule::LimitRule;
-use crate::statistic::{Statistic, ZoneStatistic};
-use crate::window::WindowSpec;
+use crate::formulas::filter::FilterSpec;
+use crate::sets::limit_rule::LimitRule;
+use crate::formulas::statistic::{Statistic, ZoneStatistic};
+use crate::formulas::window::WindowSpec;
 
 /// A comparison as written, with the limit's sense.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]

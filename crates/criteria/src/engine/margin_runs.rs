@@ -15,9 +15,9 @@
 //! of `g` (or of `h = den - eps`), so a 1.524 m or a 50 ms run is resolved
 //! far below the sample interval.
 
-use crate::criteria_set::{Comparison, LimitSense};
-use crate::duration::{Run, RunPeak, RunSummary};
-use crate::indices::{IntervalPart, crossing_fraction};
+use crate::sets::criteria_set::{Comparison, LimitSense};
+use crate::formulas::duration::{Run, RunPeak, RunSummary};
+use crate::formulas::indices::{IntervalPart, crossing_fraction};
 
 /// How one limit is applied to a quantity.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -16,16 +16,16 @@
 
 use rayon::prelude::*;
 
-use crate::chain_task::{Passes, Task, TaskResult, run_group};
+use crate::engine::chain_task::{Passes, Task, TaskResult, run_group};
 use crate::error::{CriteriaError, Result};
 use crate::evaluation::{AxleResult, ChainResult, FilterUsed, Unbalance, WheelResult};
-use crate::kernel::{AxleSums, Common, WheelJob};
-use crate::plan::ChainPlan;
-use crate::position::sampling_rate;
+use crate::engine::kernel::{AxleSums, Common, WheelJob};
+use crate::engine::plan::ChainPlan;
+use crate::formulas::position::sampling_rate;
 use crate::record::Record;
-use crate::signal_pass::{SignalCommon, SignalResult};
-use crate::sliding::WindowGrid;
-use crate::window::Domain;
+use crate::engine::signal_pass::{SignalCommon, SignalResult};
+use crate::engine::sliding::WindowGrid;
+use crate::formulas::window::Domain;
 
 /// Everything a chain's passes share.
 pub(crate) struct ChainInputs<'a> {
@@ -45,7 +45,7 @@ pub(crate) fn window_grids(
     record: &Record,
     s: Option<&[f64]>,
 ) -> Result<Vec<WindowGrid>> {
-    let mut specs: Vec<crate::window::WindowSpec> = Vec::new();
+    let mut specs: Vec<crate::formulas::window::WindowSpec> = Vec::new();
     for w in chains
         .iter()
         .flat_map(|c| c.windows.iter().chain(&c.signal_windows))
@@ -74,7 +74,7 @@ fn positions<'a>(domain: Domain, record: &'a Record, s: Option<&'a [f64]>) -> Re
 
 /// Each spec's grid (from `grids`) and the positions it runs on.
 fn grids_of<'a>(
-    specs: &[crate::window::WindowSpec],
+    specs: &[crate::formulas::window::WindowSpec],
     cx: &ChainInputs<'a>,
 ) -> Result<Vec<(&'a WindowGrid, &'a [f64])>> {
     specs

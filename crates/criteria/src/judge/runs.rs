@@ -2,11 +2,11 @@
 //! or a derived channel against its minimum run length or time (t0), and
 //! JNR's inverse-time limit on each run of a wheel.
 
-use crate::criteria_set::{Criterion, DurationRule, LimitSense};
-use crate::duration::Run;
+use crate::sets::criteria_set::{Criterion, DurationRule, LimitSense};
+use crate::formulas::duration::Run;
 use crate::evaluation::WheelResult;
-use crate::verdict::{Judgement, counts_unloaded};
-use crate::window::Domain;
+use crate::judge::verdict::{Judgement, counts_unloaded};
+use crate::formulas::window::Domain;
 
 pub(crate) fn wheel_runs(w: &WheelResult, limit: f64) -> &[Run] {
     w.runs

@@ -24,7 +24,7 @@ use std::borrow::Cow;
 use rayon::prelude::*;
 
 use crate::record::Record;
-use crate::zones::{Condition, Variable, ZoneDef};
+use crate::sets::zones::{Condition, Variable, ZoneDef};
 
 /// A piece of track the user describes: from `start_m` to `end_m` of running
 /// distance, with its curve radius (`None` on tangent track).
@@ -46,10 +46,10 @@ pub struct Section {
 
 impl Section {
     /// Whether a window centred at `centre` (in `domain`) belongs to it.
-    pub fn holds(&self, centre: f64, domain: crate::window::Domain) -> bool {
+    pub fn holds(&self, centre: f64, domain: crate::formulas::window::Domain) -> bool {
         let (a, b) = match domain {
-            crate::window::Domain::Distance => (self.start_s, self.end_s),
-            crate::window::Domain::Time => (self.start_t, self.end_t),
+            crate::formulas::window::Domain::Distance => (self.start_s, self.end_s),
+            crate::formulas::window::Domain::Time => (self.start_t, self.end_t),
         };
         centre >= a && centre < b
     }
@@ -116,7 +116,7 @@ impl<'a> Track<'a> {
             t: &record.time,
             s,
             radius: radius_channel(record, channel),
-            speed: crate::position::speed(record),
+            speed: crate::formulas::position::speed(record),
             table,
         }
     }

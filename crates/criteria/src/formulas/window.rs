@@ -28,8 +28,8 @@
 //! falls among the samples is found once per record, for all wheels.
 
 use crate::error::{CriteriaError, Result};
-use crate::indices::Ratio;
-use crate::sliding::{SlidingMean, UNLOADED, WindowGrid};
+use crate::formulas::indices::Ratio;
+use crate::engine::sliding::{SlidingMean, UNLOADED, WindowGrid};
 
 /// The axis a window or a duration is measured along.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]

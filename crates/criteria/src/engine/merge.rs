@@ -10,8 +10,8 @@
 //! first set that uses a chain; the others get `None` for them.
 
 use crate::evaluation::{ChainResult, WheelResult, WheelRuns, WheelSeries};
-use crate::plan::{ChainPlan, Plan, chain_for};
-use crate::signal_pass::SignalResult;
+use crate::engine::plan::{ChainPlan, Plan, chain_for};
+use crate::engine::signal_pass::SignalResult;
 
 fn tag(set: usize, id: &str) -> String {
     format!("{set}:{id}")
@@ -244,7 +244,7 @@ fn project_signal(
     g: &SignalResult,
     global_plan: &ChainPlan,
     local: &ChainPlan,
-    sp: &crate::signal_pass::SignalPlan,
+    sp: &crate::engine::signal_pass::SignalPlan,
 ) -> SignalResult {
     let gplan = global_plan
         .signals

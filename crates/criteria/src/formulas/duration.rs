@@ -17,7 +17,7 @@
 //! sample is not split off (it is shorter than one sample interval).
 
 use crate::error::{CriteriaError, Result};
-use crate::indices::{IntervalPart, crossing_fraction};
+use crate::formulas::indices::{IntervalPart, crossing_fraction};
 
 /// The samples a run tracker reads: the time base and distance of the whole
 /// record, and the Y and Q of one wheel from sample `base` on (a stretch of

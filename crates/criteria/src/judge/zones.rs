@@ -8,10 +8,10 @@
 //! unloaded samples are counted, and under `on_unloaded = "exceeds"` they
 //! fail the verdict of their zone (an unloaded sample is Y/Q = +inf).
 
-use crate::criteria_set::{Criterion, LimitSense};
-use crate::sections::{Section, ZoneSections};
-use crate::statistic::{PercentileMethod, Statistic, ZoneStatistic};
-use crate::window::{Domain, WindowMean, WindowValue};
+use crate::sets::criteria_set::{Criterion, LimitSense};
+use crate::sets::sections::{Section, ZoneSections};
+use crate::formulas::statistic::{PercentileMethod, Statistic, ZoneStatistic};
+use crate::formulas::window::{Domain, WindowMean, WindowValue};
 
 /// A criterion's value over a zone (or the record).
 #[derive(Debug, Clone, PartialEq)]
@@ -104,12 +104,12 @@ fn tails(c: &Criterion, values: &[WindowMean]) -> Option<(f64, f64)> {
     }
     Some(match c.statistic {
         Statistic::Median => {
-            let m = crate::statistic::percentile(&mut vals, 50.0, PercentileMethod::HyndmanFan7);
+            let m = crate::formulas::statistic::percentile(&mut vals, 50.0, PercentileMethod::HyndmanFan7);
             (m, m)
         }
         Statistic::Percentile { p, method } => (
-            crate::statistic::percentile(&mut vals, p, method),
-            crate::statistic::percentile(&mut vals, 100.0 - p, method),
+            crate::formulas::statistic::percentile(&mut vals, p, method),
+            crate::formulas::statistic::percentile(&mut vals, 100.0 - p, method),
         ),
         _ => (
             vals.iter().copied().fold(f64::NEG_INFINITY, f64::max),

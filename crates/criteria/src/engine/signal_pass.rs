@@ -8,15 +8,15 @@
 //! and nothing is allocated per sample: a one-hour record at 5 kHz never has
 //! a derived channel materialised.
 
-use crate::duration::{Channels, RunSummary};
+use crate::formulas::duration::{Channels, RunSummary};
 use crate::evaluation::SamplePeak;
-use crate::indices::IntervalPart;
-use crate::margin_runs::{Block, MarginTracker, Threshold};
-use crate::signals::{Denominator, Signal, SignalSubject};
-use crate::sliding::{SlidingMean, UNLOADED, WindowGrid};
-use crate::window::{Reducer, WindowMean, WindowSummary, WindowValue};
+use crate::formulas::indices::IntervalPart;
+use crate::engine::margin_runs::{Block, MarginTracker, Threshold};
+use crate::engine::signals::{Denominator, Signal, SignalSubject};
+use crate::engine::sliding::{SlidingMean, UNLOADED, WindowGrid};
+use crate::formulas::window::{Reducer, WindowMean, WindowSummary, WindowValue};
 
-use crate::kernel::BLOCK;
+use crate::engine::kernel::BLOCK;
 
 /// One derived channel's work in a pass.
 #[derive(Debug, Clone)]
@@ -39,8 +39,8 @@ pub(crate) struct SignalCommon<'a> {
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SignalRuns {
     pub criteria: Vec<String>,
-    pub sense: crate::criteria_set::LimitSense,
-    pub comparison: crate::criteria_set::Comparison,
+    pub sense: crate::sets::criteria_set::LimitSense,
+    pub comparison: crate::sets::criteria_set::Comparison,
     #[serde(flatten)]
     pub summary: RunSummary,
 }
@@ -48,7 +48,7 @@ pub struct SignalRuns {
 /// A derived channel over the whole record.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SignalResult {
-    pub quantity: crate::criteria_set::Quantity,
+    pub quantity: crate::sets::criteria_set::Quantity,
     pub subject: SignalSubject,
     /// The wheels it is computed from (the leading one first).
     pub wheels: Vec<crate::record::WheelId>,
@@ -182,11 +182,11 @@ impl<'a> SignalState<'a> {
         if self.den_q.is_empty() {
             let fused = match self.terms.as_slice() {
                 [t] if t.2 == 1.0 && offset == 0.0 => {
-                    Some(crate::lanes::copy_extremes(input(t), num))
+                    Some(crate::engine::lanes::copy_extremes(input(t), num))
                 }
-                [t] => Some(crate::lanes::affine_extremes(input(t), offset, t.2, num)),
+                [t] => Some(crate::engine::lanes::affine_extremes(input(t), offset, t.2, num)),
                 [t, u] if offset == 0.0 && t.2 == 1.0 && u.2.abs() == 1.0 => Some(
-                    crate::lanes::sum2_extremes(input(t), input(u), u.2 < 0.0, num),
+                    crate::engine::lanes::sum2_extremes(input(t), input(u), u.2 < 0.0, num),
                 ),
                 _ => None,
             };
@@ -203,7 +203,7 @@ impl<'a> SignalState<'a> {
             && u.2 == 1.0
         {
             self.divided = true;
-            return crate::lanes::masked_ratio_of_sums(
+            return crate::engine::lanes::masked_ratio_of_sums(
                 (input(t), input(u)),
                 (chs[k1].range(a, b).1, chs[k2].range(a, b).1),
                 self.eps,
@@ -227,7 +227,7 @@ impl<'a> SignalState<'a> {
         }
         let Some((&first, rest)) = self.den_q.split_first() else {
             let d = self.constant;
-            let (lo, hi) = crate::lanes::extremes(num);
+            let (lo, hi) = crate::engine::lanes::extremes(num);
             self.divided = false;
             return (lo / d, hi / d, 0);
         };
@@ -238,7 +238,7 @@ impl<'a> SignalState<'a> {
             }
         }
         self.divided = true;
-        crate::lanes::masked_ratio(num, den, self.eps, val)
+        crate::engine::lanes::masked_ratio(num, den, self.eps, val)
     }
 
     /// The values of the block, `num / d`, for a constant denominator.

@@ -1,0 +1,15 @@
+pub mod chain;
+pub mod chain_task;
+pub mod filter_avx512;
+pub mod filter_bank;
+pub mod filter_stream;
+pub mod kernel;
+pub mod lanes;
+pub mod lanes_avx512;
+pub mod margin_runs;
+pub mod merge;
+pub mod plan;
+pub mod plan_signals;
+pub mod signal_pass;
+pub mod signals;
+pub mod sliding;
