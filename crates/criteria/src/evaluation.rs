@@ -2,17 +2,20 @@
 //! `summary.json`, `events.csv` and the derived series need. Undefined values
 //! are `None` (or an explicit state), never NaN.
 
-use crate::sets::criteria_set::{Comparison, Confidence, Labels, LimitSense, Quantity};
+use crate::sets::criterion::Confidence;
+
+use crate::sets::quantity::{Labels, Quantity};
+
+use crate::formulas::comparison::{Comparison, LimitSense};
 use crate::formulas::duration::{Run, RunSummary};
 use crate::formulas::filter::{FilterSpec, Sos};
 use crate::formulas::indices::{Ratio, UnloadedThreshold};
 use crate::formulas::position::PositionSource;
-use crate::record::WheelId;
-use crate::sets::sections::ZoneSections;
-use crate::engine::signal_pass::SignalResult;
 use crate::formulas::unbalance::StaticLoadSource;
-use crate::vehicle::Bogie;
 use crate::formulas::window::{WindowMean, WindowSpec, WindowSummary};
+use crate::record::{Side, WheelId};
+use crate::sets::sections::ZoneSections;
+use crate::vehicle::Bogie;
 
 /// A maximum at one sample.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -138,6 +141,58 @@ pub struct FilterUsed {
     pub padlen: usize,
     /// Always "zero-phase forward-backward, applied to Y and Q before the ratio".
     pub applied: &'static str,
+}
+
+/// What a derived channel belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SignalSubject {
+    Wheel(WheelId),
+    Axle(u32),
+    TruckSide { bogie: u32, side: Side },
+}
+
+impl std::fmt::Display for SignalSubject {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SignalSubject::Wheel(w) => write!(f, "{w}"),
+            SignalSubject::Axle(a) => write!(f, "axle {a}"),
+            SignalSubject::TruckSide { bogie, side } => {
+                write!(f, "bogie {bogie} {}", side.word())
+            }
+        }
+    }
+}
+
+/// The runs of a derived channel beyond one limit.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SignalRuns {
+    pub criteria: Vec<String>,
+    pub sense: LimitSense,
+    pub comparison: Comparison,
+    #[serde(flatten)]
+    pub summary: RunSummary,
+}
+
+/// A derived channel over the whole record.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SignalResult {
+    pub quantity: Quantity,
+    pub subject: SignalSubject,
+    /// The wheels it is computed from (the leading one first).
+    pub wheels: Vec<WheelId>,
+    /// The static axle load \[N\] that normalises it, when it has one.
+    pub p0: Option<f64>,
+    pub max: Option<SamplePeak>,
+    pub min: Option<SamplePeak>,
+    /// Samples and time \[s\] with the denominator unloaded (truck-side L/V).
+    pub unloaded_samples: usize,
+    pub unloaded_s: f64,
+    pub runs: Vec<SignalRuns>,
+    pub windows: Vec<WindowSummary>,
+    /// The values of each window, for the section statistics.
+    #[serde(skip)]
+    pub window_values: Vec<Vec<WindowMean>>,
 }
 
 /// The indices of all wheels and axles under one processing chain (one

@@ -2,39 +2,40 @@
 //!
 //! 1. check the record (lengths, static loads, flange angles);
 //! 2. running distance from the distance or speed channel, checking the time
-//!    base on the way;
-//! 3. static wheel loads and K per axle, when known or needed;
+//!    base on the way (`engine/time_base.rs`);
+//! 3. static wheel loads and K per axle, when known or needed
+//!    (`engine/static_loads.rs`);
 //! 4. plan: each criterion's inputs and limits, grouped into processing
-//!    chains (one per filter setting);
-//! 5. each chain (merged over the sets, `merge.rs`): filter Y and Q if asked
-//!    (zero-phase, before the ratio), then the fused pass per axle, axles in
-//!    parallel, then the derived channels (`signal_pass.rs`);
-//! 6. verdicts, per set (`verdict.rs`; run-length and inverse-time rules in
-//!    `judge_runs.rs`; zones and sections in `judge_zones.rs`); the
-//!    per-sample series go to the sets that draw them (`series_shares`).
+//!    chains, one per filter setting (`engine/plan_criteria.rs`);
+//! 5. the chains, merged over the sets (`engine/merge.rs`), run over the
+//!    record (`engine/chain.rs`): filter Y and Q if asked (zero-phase,
+//!    before the ratio), then the fused pass per axle, axles in parallel,
+//!    and the derived channels;
+//! 6. verdicts, per set (`judge/`); the per-sample series go to the sets
+//!    that draw them (`engine/merge.rs`, `series_shares`).
 
 use rayon::prelude::*;
-use std::borrow::Cow;
-use std::collections::BTreeMap;
 
 use crate::engine::chain::{ChainInputs, run_chains, window_grids};
-use crate::sets::criteria_set::{CriteriaSet, Quantity};
+use crate::engine::merge::{merge, project, series_shares};
+use crate::engine::plan::{Context, Plan};
+use crate::engine::plan_criteria::plan;
+use crate::engine::signals::SignalInputs;
+use crate::engine::static_loads::static_unbalance;
+use crate::engine::time_base::running_distance;
 use crate::error::{CriteriaError, Result, SetsError};
 use crate::evaluation::{
-    ChainResult, ConfigUsed, Evaluation, SetInfo, StaticLoadOrigin, Unbalance,
+    ChainResult, ConfigUsed, Evaluation, SetInfo, Skipped, Unbalance, Verdict,
 };
 use crate::formulas::indices::UnloadedThreshold;
-use crate::engine::merge::{SeriesShare, merge, project};
-use crate::engine::plan::{Context, axle_wheels, plan};
-use crate::formulas::position::{running_distance, speed};
-use crate::record::{Record, WheelChannels};
-use crate::sets::sections::{Track, TrackSection};
-use crate::engine::signals::SignalInputs;
-use crate::formulas::unbalance::{
-    StaticLoadSource, mean_over, stationary_stretch, stretch_samples, unbalance_ratio,
-};
-use crate::vehicle::{Bogie, StaticLoads};
+use crate::formulas::position::PositionSource;
+use crate::formulas::unbalance::StaticLoadSource;
 use crate::judge::verdict::judge;
+use crate::record::{Record, WheelId};
+use crate::sets::criteria_set::CriteriaSet;
+use crate::sets::quantity::{Quantity, Scope};
+use crate::sets::sections::{Track, TrackSection};
+use crate::vehicle::{Bogie, StaticLoads};
 
 /// How to evaluate, beyond what the criteria set says.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -54,7 +55,7 @@ pub struct EvalConfig {
     /// one, K uses them in preference to the nominal Q0 (which is the same
     /// for both wheels when only an axle load is known) under
     /// [`StaticLoadSource::Auto`] and [`StaticLoadSource::Given`].
-    pub measured_static_loads: Vec<(crate::record::WheelId, f64)>,
+    pub measured_static_loads: Vec<(WheelId, f64)>,
     /// Which axles form each bogie, for the truck-side quantities; `None`
     /// for the default pairs (axles 1-2 bogie 1, 3-4 bogie 2, ...).
     pub bogies: Option<Vec<Bogie>>,
@@ -119,7 +120,12 @@ pub fn evaluate_sets(
         .iter()
         .flat_map(|s| &s.criteria)
         .any(|c| c.quantity == Quantity::KRatio);
-    let unbalance = static_unbalance(record, config, needs_k);
+    let unbalance = static_unbalance(
+        record,
+        config.static_loads,
+        &config.measured_static_loads,
+        needs_k,
+    );
     let q_eps: Vec<Result<f64>> = record
         .wheels
         .iter()
@@ -207,63 +213,17 @@ pub fn evaluate_sets(
         .collect()
 }
 
-/// Which set's view of each merged chain gets the per-sample series: the
-/// first set using the chain (the series files and the report draw it) and
-/// every set with sliding windows on it (their window series, for
-/// `smv.parquet` and the report's mean charts); the last of these takes the
-/// series, the others copy them, the rest get none.
-fn series_shares(
-    plans: &[crate::engine::plan::Plan],
-    map: &[Vec<usize>],
-    chains: usize,
-) -> Vec<Vec<SeriesShare>> {
-    let mut seen = vec![false; chains];
-    let mut needs: Vec<Vec<bool>> = plans
-        .iter()
-        .zip(map)
-        .map(|(plan, m)| {
-            plan.chains
-                .iter()
-                .zip(m)
-                .map(|(local, &g)| {
-                    !std::mem::replace(&mut seen[g], true) || !local.windows.is_empty()
-                })
-                .collect()
-        })
-        .collect();
-    let mut taken = vec![false; chains];
-    let mut shares: Vec<Vec<SeriesShare>> = needs
-        .iter()
-        .map(|n| vec![SeriesShare::None; n.len()])
-        .collect();
-    for (i, m) in map.iter().enumerate().rev() {
-        for (k, &g) in m.iter().enumerate() {
-            if std::mem::take(&mut needs[i][k]) {
-                shares[i][k] = if std::mem::replace(&mut taken[g], true) {
-                    SeriesShare::Copy
-                } else {
-                    SeriesShare::Take
-                };
-            }
-        }
-    }
-    shares
-}
-
 /// One set's [`Evaluation`] from its plan and its chains' results.
 #[allow(clippy::too_many_arguments)]
 fn assemble(
     set: &CriteriaSet,
-    plan: &crate::engine::plan::Plan,
+    plan: &Plan,
     record: &Record,
     config: &EvalConfig,
-    position: crate::formulas::position::PositionSource,
+    position: PositionSource,
     chains: Vec<ChainResult>,
     known_k: &[(u32, Unbalance)],
-    (verdicts, skipped): (
-        Vec<crate::evaluation::Verdict>,
-        Vec<crate::evaluation::Skipped>,
-    ),
+    (verdicts, skipped): (Vec<Verdict>, Vec<Skipped>),
     bogies: &[Bogie],
 ) -> Evaluation {
     let windows = plan
@@ -279,7 +239,7 @@ fn assemble(
     let uses_bogies = set
         .criteria
         .iter()
-        .any(|c| c.quantity.scope() == crate::sets::criteria_set::Scope::TruckSide);
+        .any(|c| c.quantity.scope() == Scope::TruckSide);
     Evaluation {
         set: SetInfo {
             name: set.name.clone(),
@@ -355,109 +315,4 @@ fn check_record(record: &Record) -> Result<()> {
         }
     }
     Ok(())
-}
-
-type UnbalanceMap = BTreeMap<u32, std::result::Result<Unbalance, String>>;
-
-/// K per axle, or why it is unknown. Without a K criterion only the cheap
-/// source (given Q0) is tried under `Auto`.
-fn static_unbalance(record: &Record, config: &EvalConfig, needs_k: bool) -> UnbalanceMap {
-    let source = config.static_loads;
-    let measured = |w: &WheelChannels| {
-        config
-            .measured_static_loads
-            .iter()
-            .find(|(id, _)| *id == w.id)
-            .map(|(_, v)| *v)
-    };
-    let mut speed_cache = None;
-    let mut out = BTreeMap::new();
-    for axle in record.axles() {
-        let k = match axle_wheels(record, axle) {
-            (Some(l), Some(r)) => {
-                if let (StaticLoadSource::Auto | StaticLoadSource::Given, Some(ql0), Some(qr0)) =
-                    (source, measured(l), measured(r))
-                {
-                    let k = unbalance_ratio(ql0, qr0).map(|k| Unbalance {
-                        k,
-                        ql0,
-                        qr0,
-                        origin: StaticLoadOrigin::Measured,
-                    });
-                    out.insert(axle, k.map_err(|e| e.to_string()));
-                    continue;
-                }
-                let source = match source {
-                    StaticLoadSource::Auto if l.q0.is_some() && r.q0.is_some() => {
-                        StaticLoadSource::Given
-                    }
-                    StaticLoadSource::Auto if needs_k => StaticLoadSource::Stationary,
-                    other => other,
-                };
-                static_loads(record, l, r, source, &mut speed_cache)
-            }
-            (l, _) => Err(format!(
-                "the axle has no {} wheel",
-                if l.is_some() { "right" } else { "left" }
-            )),
-        };
-        out.insert(axle, k);
-    }
-    out
-}
-
-fn static_loads<'a>(
-    record: &'a Record,
-    l: &WheelChannels,
-    r: &WheelChannels,
-    source: StaticLoadSource,
-    speed_cache: &mut Option<Option<Cow<'a, [f64]>>>,
-) -> std::result::Result<Unbalance, String> {
-    let t = &record.time;
-    let from_stretch = |first: usize, last: usize| {
-        (
-            mean_over(t, &l.q, first, last),
-            mean_over(t, &r.q, first, last),
-        )
-    };
-    let (ql0, qr0, origin) = match source {
-        StaticLoadSource::Auto => {
-            return Err("no static wheel loads given (q0) for both wheels".into());
-        }
-        StaticLoadSource::Given => match (l.q0, r.q0) {
-            (Some(a), Some(b)) => (a, b, StaticLoadOrigin::Given),
-            _ => return Err("q0 is not given for both wheels".into()),
-        },
-        StaticLoadSource::Stretch { from_s, to_s } => {
-            let (first, last) = stretch_samples(t, from_s, to_s)
-                .ok_or_else(|| format!("no sample lies in the stretch {from_s} s to {to_s} s"))?;
-            let (a, b) = from_stretch(first, last);
-            (a, b, StaticLoadOrigin::Stretch { from_s, to_s })
-        }
-        StaticLoadSource::Stationary => {
-            let v = speed_cache.get_or_insert_with(|| speed(record));
-            let v = v.as_ref().ok_or(
-                "no q0 given, and the record has no speed or distance channel to find a standstill",
-            )?;
-            let (first, last) = stationary_stretch(t, v).ok_or(
-                "no q0 given, and the record has no standstill (speed < 0.1 m/s for at least 1 s)",
-            )?;
-            let (a, b) = from_stretch(first, last);
-            (
-                a,
-                b,
-                StaticLoadOrigin::Stationary {
-                    from_s: t[first],
-                    to_s: t[last],
-                },
-            )
-        }
-    };
-    let k = unbalance_ratio(ql0, qr0).map_err(|e| e.to_string())?;
-    Ok(Unbalance {
-        k,
-        ql0,
-        qr0,
-        origin,
-    })
 }

@@ -147,6 +147,19 @@ impl Record {
         self.aux.iter().find(|c| c.name == name)
     }
 
+    /// The wheels of an axle, left then right, either possibly missing.
+    pub(crate) fn axle_wheels(
+        &self,
+        axle: u32,
+    ) -> (Option<&WheelChannels>, Option<&WheelChannels>) {
+        let find = |side| {
+            self.wheels
+                .iter()
+                .find(|w| w.id.axle == axle && w.id.side == side)
+        };
+        (find(Side::Left), find(Side::Right))
+    }
+
     /// Axle numbers present, ascending, each once.
     pub fn axles(&self) -> Vec<u32> {
         let mut a: Vec<u32> = self.wheels.iter().map(|w| w.id.axle).collect();

@@ -6,8 +6,8 @@
 //! uses `derail_criteria` and `derail_report`.
 
 use derail_criteria::{
-    Evaluation, FilterUsed, PositionSource, StaticLoadOrigin, StaticLoadSource,
-    UnloadedThreshold, WindowSpec,
+    Evaluation, FilterUsed, PositionSource, StaticLoadOrigin, StaticLoadSource, UnloadedThreshold,
+    WindowSpec,
 };
 use derail_report::SetDescription;
 

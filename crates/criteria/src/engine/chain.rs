@@ -17,15 +17,16 @@
 use rayon::prelude::*;
 
 use crate::engine::chain_task::{Passes, Task, TaskResult, run_group};
-use crate::error::{CriteriaError, Result};
-use crate::evaluation::{AxleResult, ChainResult, FilterUsed, Unbalance, WheelResult};
 use crate::engine::kernel::{AxleSums, Common, WheelJob};
 use crate::engine::plan::ChainPlan;
-use crate::formulas::position::sampling_rate;
-use crate::record::Record;
-use crate::engine::signal_pass::{SignalCommon, SignalResult};
+use crate::engine::signal_pass::SignalCommon;
 use crate::engine::sliding::WindowGrid;
+use crate::error::{CriteriaError, Result};
+use crate::evaluation::SignalResult;
+use crate::evaluation::{AxleResult, ChainResult, FilterUsed, Unbalance, WheelResult};
+use crate::formulas::position::sampling_rate;
 use crate::formulas::window::Domain;
+use crate::record::Record;
 
 /// Everything a chain's passes share.
 pub(crate) struct ChainInputs<'a> {

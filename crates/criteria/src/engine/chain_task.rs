@@ -12,15 +12,16 @@
 //! Each chain's passes see the same blocks in the same order as when run
 //! alone, so the results do not change.
 
-use crate::formulas::duration::Channels;
-use crate::error::Result;
-use crate::evaluation::WheelResult;
-use crate::formulas::filter::Sos;
-use crate::engine::filter_stream::{StreamFilter, plan as stream_plan};
+use crate::engine::filter::stream::{StreamFilter, plan as stream_plan};
 use crate::engine::kernel::{AxleSums, AxleTask, BLOCK, Common, WheelJob};
 use crate::engine::plan::ChainPlan;
+use crate::engine::run_tracker::Channels;
+use crate::engine::signal_pass::{SignalCommon, SignalState};
+use crate::error::Result;
+use crate::evaluation::SignalResult;
+use crate::evaluation::WheelResult;
+use crate::formulas::filter::Sos;
 use crate::record::Record;
-use crate::engine::signal_pass::{SignalCommon, SignalResult, SignalState};
 
 /// Samples per stretch of an unfiltered chain (as many as a streamed
 /// filter's shortest stretch, so that the chains advance alike).

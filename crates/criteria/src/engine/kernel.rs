@@ -13,13 +13,13 @@
 //! sentinel that never leaves this module (the public state is
 //! [`Ratio::Unloaded`]).
 
-use crate::formulas::duration::{Channels, RunTracker};
+use crate::engine::lanes;
+use crate::engine::run_tracker::{Channels, RunTracker};
+use crate::engine::sliding::{SlidingMean, UNLOADED, WindowGrid};
 use crate::error::{CriteriaError, Result};
 use crate::evaluation::{SamplePeak, WheelResult, WheelRuns, WheelSeries};
 use crate::formulas::indices::{IntervalPart, Ratio, wheel_load_reduction};
-use crate::engine::lanes;
 use crate::record::WheelId;
-use crate::engine::sliding::{SlidingMean, UNLOADED, WindowGrid};
 
 /// Samples per block: a wheel's Y, Q and ratios (24 KiB) stay in L1.
 pub(crate) const BLOCK: usize = 1024;

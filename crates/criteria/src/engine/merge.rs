@@ -9,9 +9,9 @@
 //! per-sample series (`EvalConfig::series`), which are large, go to the
 //! first set that uses a chain; the others get `None` for them.
 
-use crate::evaluation::{ChainResult, WheelResult, WheelRuns, WheelSeries};
 use crate::engine::plan::{ChainPlan, Plan, chain_for};
-use crate::engine::signal_pass::SignalResult;
+use crate::evaluation::SignalResult;
+use crate::evaluation::{ChainResult, WheelResult, WheelRuns, WheelSeries};
 
 fn tag(set: usize, id: &str) -> String {
     format!("{set}:{id}")
@@ -244,7 +244,7 @@ fn project_signal(
     g: &SignalResult,
     global_plan: &ChainPlan,
     local: &ChainPlan,
-    sp: &crate::engine::signal_pass::SignalPlan,
+    sp: &crate::engine::plan::SignalPlan,
 ) -> SignalResult {
     let gplan = global_plan
         .signals
@@ -280,4 +280,47 @@ fn project_signal(
         window_values,
         ..g.clone()
     }
+}
+
+/// Which set's view of each merged chain gets the per-sample series: the
+/// first set using the chain (the series files and the report draw it) and
+/// every set with sliding windows on it (their window series, for
+/// `smv.parquet` and the report's mean charts); the last of these takes the
+/// series, the others copy them, the rest get none.
+pub(crate) fn series_shares(
+    plans: &[Plan],
+    map: &[Vec<usize>],
+    chains: usize,
+) -> Vec<Vec<SeriesShare>> {
+    let mut seen = vec![false; chains];
+    let mut needs: Vec<Vec<bool>> = plans
+        .iter()
+        .zip(map)
+        .map(|(plan, m)| {
+            plan.chains
+                .iter()
+                .zip(m)
+                .map(|(local, &g)| {
+                    !std::mem::replace(&mut seen[g], true) || !local.windows.is_empty()
+                })
+                .collect()
+        })
+        .collect();
+    let mut taken = vec![false; chains];
+    let mut shares: Vec<Vec<SeriesShare>> = needs
+        .iter()
+        .map(|n| vec![SeriesShare::None; n.len()])
+        .collect();
+    for (i, m) in map.iter().enumerate().rev() {
+        for (k, &g) in m.iter().enumerate() {
+            if std::mem::take(&mut needs[i][k]) {
+                shares[i][k] = if std::mem::replace(&mut taken[g], true) {
+                    SeriesShare::Copy
+                } else {
+                    SeriesShare::Take
+                };
+            }
+        }
+    }
+    shares
 }

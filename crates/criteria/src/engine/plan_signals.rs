@@ -2,13 +2,15 @@
 //! per quantity and subject in a chain, shared by every criterion (and set)
 //! that reads it, with the run limits and windows those criteria ask for.
 
-use crate::sets::criteria_set::{Criterion, Quantity};
-use crate::error::Result;
-use crate::sets::limit_rule::LimitAt;
-use crate::engine::margin_runs::Threshold;
+use crate::sets::criterion::Criterion;
+
+use crate::engine::plan::SignalPlan;
 use crate::engine::plan::{ChainPlan, Context, Limit, Target};
+use crate::error::Result;
+use crate::formulas::margin::Threshold;
 use crate::record::WheelChannels;
-use crate::engine::signal_pass::SignalPlan;
+use crate::sets::limit_rule::LimitAt;
+use crate::sets::quantity::Quantity;
 
 /// Whether the criterion is computed on a derived channel: the quantities
 /// beyond the paper's, and dQ/Q0 when it is windowed, zoned or timed (its

@@ -8,62 +8,23 @@
 //! and nothing is allocated per sample: a one-hour record at 5 kHz never has
 //! a derived channel materialised.
 
-use crate::formulas::duration::{Channels, RunSummary};
-use crate::evaluation::SamplePeak;
-use crate::formulas::indices::IntervalPart;
-use crate::engine::margin_runs::{Block, MarginTracker, Threshold};
-use crate::engine::signals::{Denominator, Signal, SignalSubject};
+use crate::engine::margin_tracker::{Block, MarginTracker, may_violate};
+use crate::engine::plan::SignalPlan;
+use crate::engine::run_tracker::Channels;
+use crate::engine::signals::Denominator;
 use crate::engine::sliding::{SlidingMean, UNLOADED, WindowGrid};
+use crate::evaluation::SamplePeak;
+use crate::evaluation::{SignalResult, SignalRuns};
+use crate::formulas::indices::IntervalPart;
 use crate::formulas::window::{Reducer, WindowMean, WindowSummary, WindowValue};
 
 use crate::engine::kernel::BLOCK;
-
-/// One derived channel's work in a pass.
-#[derive(Debug, Clone)]
-pub(crate) struct SignalPlan {
-    pub signal: Signal,
-    /// Distinct limits with the criteria using each.
-    pub thresholds: Vec<(Threshold, Vec<String>)>,
-    /// Indices into the chain's signal window grids.
-    pub windows: Vec<usize>,
-}
 
 /// What the signals of a pass share.
 pub(crate) struct SignalCommon<'a> {
     pub t: &'a [f64],
     pub s: Option<&'a [f64]>,
     pub grids: &'a [(&'a WindowGrid, &'a [f64])],
-}
-
-/// The runs of a derived channel beyond one limit.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct SignalRuns {
-    pub criteria: Vec<String>,
-    pub sense: crate::sets::criteria_set::LimitSense,
-    pub comparison: crate::sets::criteria_set::Comparison,
-    #[serde(flatten)]
-    pub summary: RunSummary,
-}
-
-/// A derived channel over the whole record.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct SignalResult {
-    pub quantity: crate::sets::criteria_set::Quantity,
-    pub subject: SignalSubject,
-    /// The wheels it is computed from (the leading one first).
-    pub wheels: Vec<crate::record::WheelId>,
-    /// The static axle load \[N\] that normalises it, when it has one.
-    pub p0: Option<f64>,
-    pub max: Option<SamplePeak>,
-    pub min: Option<SamplePeak>,
-    /// Samples and time \[s\] with the denominator unloaded (truck-side L/V).
-    pub unloaded_samples: usize,
-    pub unloaded_s: f64,
-    pub runs: Vec<SignalRuns>,
-    pub windows: Vec<WindowSummary>,
-    /// The values of each window, for the section statistics.
-    #[serde(skip)]
-    pub window_values: Vec<Vec<WindowMean>>,
 }
 
 /// One derived channel in a pass. Its inputs arrive with each block, as the
@@ -184,7 +145,12 @@ impl<'a> SignalState<'a> {
                 [t] if t.2 == 1.0 && offset == 0.0 => {
                     Some(crate::engine::lanes::copy_extremes(input(t), num))
                 }
-                [t] => Some(crate::engine::lanes::affine_extremes(input(t), offset, t.2, num)),
+                [t] => Some(crate::engine::lanes::affine_extremes(
+                    input(t),
+                    offset,
+                    t.2,
+                    num,
+                )),
                 [t, u] if offset == 0.0 && t.2 == 1.0 && u.2.abs() == 1.0 => Some(
                     crate::engine::lanes::sum2_extremes(input(t), input(u), u.2 < 0.0, num),
                 ),
@@ -284,7 +250,7 @@ impl<'a> SignalState<'a> {
         scans.extend(
             self.trackers
                 .iter()
-                .map(|tr| unloaded > 0 || tr.in_run() || tr.threshold.may_violate(lo, hi)),
+                .map(|tr| unloaded > 0 || tr.in_run() || may_violate(&tr.threshold, lo, hi)),
         );
         let new_extreme = hi > self.max.0 || lo < self.min.0;
         if new_extreme || !self.windows.is_empty() || scans.contains(&true) {

@@ -16,32 +16,12 @@
 //! way. The truck-side L/V is a ratio of sums, unloaded (explicitly, never
 //! divided) when the whole side is lifted.
 
-use crate::sets::criteria_set::Quantity;
 use crate::error::{CriteriaError, Result};
+use crate::evaluation::SignalSubject;
 use crate::formulas::indices::checked_q0;
 use crate::record::{Record, Side, WheelId};
+use crate::sets::quantity::Quantity;
 use crate::vehicle::{Bogie, StaticLoads};
-
-/// What a derived channel belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SignalSubject {
-    Wheel(WheelId),
-    Axle(u32),
-    TruckSide { bogie: u32, side: Side },
-}
-
-impl std::fmt::Display for SignalSubject {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SignalSubject::Wheel(w) => write!(f, "{w}"),
-            SignalSubject::Axle(a) => write!(f, "axle {a}"),
-            SignalSubject::TruckSide { bogie, side } => {
-                write!(f, "bogie {bogie} {}", side.word())
-            }
-        }
-    }
-}
 
 /// One term `c x` of a numerator: the Y (lateral) or Q of a wheel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -93,7 +73,7 @@ impl SignalInputs<'_> {
 
     /// The subjects of `quantity` in the record, in order.
     pub fn subjects(&self, quantity: Quantity, criterion: &str) -> Result<Vec<SignalSubject>> {
-        use crate::sets::criteria_set::Scope;
+        use crate::sets::quantity::Scope;
         Ok(match quantity.scope() {
             Scope::Wheel => self
                 .record

@@ -1,19 +1,19 @@
-//! The streaming sliding-mean accumulator behind [`crate::formulas::window`]: the
+//! The streaming form of the sliding windows of `formulas/window.rs`: the
 //! window grid shared by all wheels, the per-wheel running integrals, and the
-//! sums between window edges (see the definition in `window.rs`).
+//! sums between window edges, O(1) work per sample. Windows are counted and
+//! valued by the formulas' [`window_count`] and [`window_value`]; the property
+//! tests check the means against [`crate::formulas::window::sliding_mean`].
 
 use std::collections::VecDeque;
 
 use crate::error::{CriteriaError, Result};
-use crate::formulas::window::{WindowMean, WindowPeak, WindowSpec, WindowSummary, WindowValue};
+use crate::formulas::window::{
+    WindowMean, WindowPeak, WindowSpec, WindowSummary, WindowValue, window_count, window_value,
+};
 
 /// The value marking an unloaded sample in [`SlidingMean::feed`]: below
 /// every finite Y/Q, and it makes the sum of an interval's end values `-inf`.
 pub(crate) const UNLOADED: f64 = f64::NEG_INFINITY;
-
-/// Relative slack on window lengths and loaded fractions, for the rounding
-/// of running sums (a window loaded over exactly half its length is defined).
-const FULL_TOLERANCE: f64 = 1e-9;
 
 /// The windows of one spec over one record's positions, shared by every
 /// wheel: how many fit, and for each edge (in the order the accumulator meets
@@ -39,16 +39,7 @@ impl WindowGrid {
             (Some(&a), Some(&b)) => (a, b),
             _ => return Err(CriteriaError::EmptyRecord),
         };
-        let span = s_last - s0;
-        if span.is_nan() || span < spec.length * (1.0 - FULL_TOLERANCE) {
-            return Err(CriteriaError::RecordShorterThanWindow {
-                domain: spec.domain.name(),
-                unit: spec.domain.unit(),
-                record_length: span,
-                window_length: spec.length,
-            });
-        }
-        let n = (((span - spec.length) / spec.step).max(0.0) + FULL_TOLERANCE).floor() as usize + 1;
+        let n = window_count(&spec, s_last - s0)?;
         let mut grid = Self {
             spec,
             s0,
@@ -254,34 +245,24 @@ impl<'g> SlidingMean<'g> {
             .open
             .pop_front()
             .expect("a window closes only after it opened");
-        let loaded = len - l0;
         let length = self.grid.spec.length;
-        let fraction = (loaded / length).min(1.0);
         let start = self.grid.start_of(k);
         let centre = start + 0.5 * length;
-        let value = if fraction < 0.5 - FULL_TOLERANCE {
-            self.summary.undefined += 1;
-            WindowValue::Undefined {
-                loaded_fraction: fraction,
+        let (value, partial) = window_value(integral - i0, len - l0, length);
+        match value {
+            WindowValue::Undefined { .. } => self.summary.undefined += 1,
+            WindowValue::Defined { mean, .. } => {
+                if self.summary.max.is_none_or(|m| mean > m.mean) {
+                    self.summary.max = Some(WindowPeak {
+                        mean,
+                        start,
+                        centre,
+                        end: start + length,
+                    });
+                }
             }
-        } else {
-            let mean = (integral - i0) / loaded;
-            if self.summary.max.is_none_or(|m| mean > m.mean) {
-                self.summary.max = Some(WindowPeak {
-                    mean,
-                    start,
-                    centre,
-                    end: start + length,
-                });
-            }
-            WindowValue::Defined {
-                mean,
-                loaded_fraction: fraction,
-            }
-        };
-        if fraction < 1.0 - FULL_TOLERANCE {
-            self.summary.partial += 1;
         }
+        self.summary.partial += usize::from(partial);
         if let Some(series) = &mut self.series {
             series.push(WindowMean {
                 start,

@@ -15,62 +15,14 @@
 //! Inside a run the samples are taken as contiguous; a sub-sample gap that
 //! the two interpolants might open between a `g` exceedance and an unloaded
 //! sample is not split off (it is shorter than one sample interval).
+//!
+//! [`exceedance_runs`] is the definition written out over whole channels.
+//! The evaluation runs the same definition streamed, fused with the other
+//! indices (`engine/run_tracker.rs`), through the functions below; the
+//! property tests check that both give the same runs.
 
 use crate::error::{CriteriaError, Result};
-use crate::formulas::indices::{IntervalPart, crossing_fraction};
-
-/// The samples a run tracker reads: the time base and distance of the whole
-/// record, and the Y and Q of one wheel from sample `base` on (a stretch of
-/// the record, or all of it with `base = 0`). A stretch starts one sample
-/// before the first sample scanned, so that the interval into it is known.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Channels<'a> {
-    pub t: &'a [f64],
-    pub s: Option<&'a [f64]>,
-    pub y: &'a [f64],
-    pub q: &'a [f64],
-    /// The record index of `y[0]` and `q[0]`.
-    pub base: usize,
-    pub q_eps: f64,
-}
-
-impl Channels<'_> {
-    fn at(&self, v: &[f64], i: usize, frac: f64) -> f64 {
-        if frac == 0.0 {
-            v[i - 1]
-        } else {
-            v[i - 1] + frac * (v[i] - v[i - 1])
-        }
-    }
-
-    #[inline(always)]
-    pub(crate) fn y(&self, i: usize) -> f64 {
-        self.y[i - self.base]
-    }
-
-    #[inline(always)]
-    pub(crate) fn q(&self, i: usize) -> f64 {
-        self.q[i - self.base]
-    }
-
-    /// Samples `a..b` (record indices) of Y and Q.
-    pub(crate) fn range(&self, a: usize, b: usize) -> (&[f64], &[f64]) {
-        (
-            &self.y[a - self.base..b - self.base],
-            &self.q[a - self.base..b - self.base],
-        )
-    }
-}
-
-/// Where the interpolant from `a` to `b` crosses zero when `happens`, else
-/// `otherwise` (a fraction of the sample interval).
-fn crossing_or(happens: bool, a: f64, b: f64, otherwise: f64) -> f64 {
-    if happens {
-        crossing_fraction(a, b)
-    } else {
-        otherwise
-    }
-}
+use crate::formulas::indices::{crossing_fraction, unloaded_in_interval};
 
 /// The highest loaded Y/Q inside a run.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -131,180 +83,60 @@ impl RunSummary {
     }
 }
 
-/// A run being tracked: where it started, and its peak and unloaded time
-/// so far (accumulated sample by sample, so that no history is kept).
-#[derive(Debug, Clone)]
-struct OpenRun {
-    first: usize,
-    start_t: f64,
-    start_f: f64,
-    peak: Option<RunPeak>,
-    unloaded_s: f64,
+/// Whether a sample exceeds `limit`: its wheel is unloaded (`q <= q_eps`),
+/// or `g = y - limit q > 0` (Y/Q above the limit, without a division).
+#[inline(always)]
+pub(crate) fn exceeds(limit: f64, y: f64, q: f64, q_eps: f64) -> bool {
+    q <= q_eps || y - limit * q > 0.0
 }
 
-/// Streaming detector of runs over one limit.
-#[derive(Debug, Clone)]
-pub(crate) struct RunTracker {
-    limit: f64,
-    open: Option<OpenRun>,
-    runs: Vec<Run>,
+/// The margins of one sample: `g = y - limit q` (\[N\], positive above the
+/// limit) and `h = q - q_eps` (\[N\], at or below 0 unloaded).
+#[inline(always)]
+pub(crate) fn margins(limit: f64, y: f64, q: f64, q_eps: f64) -> (f64, f64) {
+    (y - limit * q, q - q_eps)
 }
 
-impl RunTracker {
-    pub(crate) fn new(limit: f64) -> Self {
-        Self {
-            limit,
-            open: None,
-            runs: Vec::new(),
-        }
-    }
-
-    pub(crate) fn limit(&self) -> f64 {
-        self.limit
-    }
-
-    pub(crate) fn in_run(&self) -> bool {
-        self.open.is_some()
-    }
-
-    #[inline(always)]
-    pub(crate) fn exceeds(limit: f64, y: f64, q: f64, q_eps: f64) -> bool {
-        q <= q_eps || y - limit * q > 0.0
-    }
-
-    /// Looks at sample 0.
-    pub(crate) fn begin(&mut self, ch: &Channels) {
-        if Self::exceeds(self.limit, ch.y(0), ch.q(0), ch.q_eps) {
-            self.open = Some(OpenRun {
-                first: 0,
-                start_t: ch.t[0],
-                start_f: 0.0,
-                peak: None,
-                unloaded_s: 0.0,
-            });
-            self.sample(ch, 0);
-        }
-    }
-
-    /// Scans samples `from..to` (`from >= 1`), each against its predecessor.
-    pub(crate) fn scan(&mut self, ch: &Channels, from: usize, to: usize) {
-        let (y, q) = ch.range(from, to);
-        for (k, (&yi, &qi)) in y.iter().zip(q).enumerate() {
-            let i = from + k;
-            if Self::exceeds(self.limit, yi, qi, ch.q_eps) != self.open.is_some() {
-                self.change(ch, i);
-            } else if self.open.is_some() {
-                self.interval(ch, i);
-                self.sample(ch, i);
-            }
-        }
-    }
-
-    /// Adds sample `i` to the open run's peak (loaded samples only).
-    fn sample(&mut self, ch: &Channels, i: usize) {
-        let open = self.open.as_mut().expect("a run is open");
-        let q = ch.q(i);
-        if q > ch.q_eps {
-            let r = ch.y(i) / q;
-            if open.peak.is_none_or(|p| r > p.yq) {
-                open.peak = Some(RunPeak {
-                    yq: r,
-                    t: ch.t[i],
-                    s: ch.s.map(|s| s[i]),
-                });
-            }
-        }
-    }
-
-    /// Adds the unloaded part of interval `(i - 1, i)` to the open run.
-    fn interval(&mut self, ch: &Channels, i: usize) {
-        let open = self.open.as_mut().expect("a run is open");
-        let dt = ch.t[i] - ch.t[i - 1];
-        open.unloaded_s +=
-            IntervalPart::of_margins(ch.q(i - 1) - ch.q_eps, ch.q(i) - ch.q_eps, dt).len(dt);
-    }
-
-    /// The margins `g = Y - limit Q` and `h = Q - q_eps` at sample `i`.
-    fn margins(&self, ch: &Channels, i: usize) -> (f64, f64) {
-        (ch.y(i) - self.limit * ch.q(i), ch.q(i) - ch.q_eps)
-    }
-
-    #[cold]
-    fn change(&mut self, ch: &Channels, i: usize) {
-        let ((ga, ha), (gb, hb)) = (self.margins(ch, i - 1), self.margins(ch, i));
-        if self.open.is_none() {
-            // Entering: the earlier of the crossings that happen.
-            let f = crossing_or(gb > 0.0, ga, gb, 1.0).min(crossing_or(hb <= 0.0, ha, hb, 1.0));
-            self.open = Some(OpenRun {
-                first: i,
-                start_t: ch.at(ch.t, i, f),
-                start_f: f,
-                peak: None,
-                unloaded_s: 0.0,
-            });
-            self.interval(ch, i);
-            self.sample(ch, i);
-        } else {
-            // Leaving: the later of the crossings that happen.
-            let f = crossing_or(ga > 0.0, ga, gb, 0.0).max(crossing_or(ha <= 0.0, ha, hb, 0.0));
-            self.interval(ch, i);
-            let open = self.open.take().expect("a run is open");
-            let end = (ch.at(ch.t, i, f), ch.s.map(|s| ch.at(s, i, f)));
-            self.close(ch, open, i - 1, Some(end));
-        }
-    }
-
-    /// A run of samples `open.first..=last`; `end = None` when censored at
-    /// the end.
-    fn close(
-        &mut self,
-        ch: &Channels,
-        open: OpenRun,
-        last: usize,
-        end: Option<(f64, Option<f64>)>,
-    ) {
-        let n = ch.t.len();
-        let first = open.first;
-        let start_s = ch.s.map(|s| {
-            if first == 0 {
-                s[0]
-            } else {
-                ch.at(s, first, open.start_f)
-            }
-        });
-        let (end_t, end_s) = end.unwrap_or((ch.t[n - 1], ch.s.map(|s| s[n - 1])));
-        self.runs.push(Run {
-            start_t: open.start_t,
-            end_t,
-            start_s,
-            end_s,
-            peak: open.peak,
-            unloaded_s: open.unloaded_s,
-            censored_start: first == 0,
-            censored_end: end.is_none(),
-            first_sample: first,
-            last_sample: last,
-        });
-    }
-
-    /// Closes a run still open at the last sample (censored) and sums up.
-    pub(crate) fn finish(mut self, ch: &Channels) -> RunSummary {
-        if let Some(open) = self.open.take() {
-            self.close(ch, open, ch.t.len() - 1, None);
-        }
-        let t0_s = self.runs.iter().map(Run::duration).fold(0.0, f64::max);
-        RunSummary {
-            limit: self.limit,
-            runs: self.runs,
-            t0_s,
-        }
+/// Where the interpolant from `a` to `b` crosses zero when `happens`, else
+/// `otherwise` (a fraction of the sample interval).
+fn crossing_or(happens: bool, a: f64, b: f64, otherwise: f64) -> f64 {
+    if happens {
+        crossing_fraction(a, b)
+    } else {
+        otherwise
     }
 }
 
-/// All runs of one wheel over `limit`, stand-alone (the pipeline runs the
-/// same tracker fused with the other indices). `s` is the running distance
-/// when known; `q_eps` the unloaded threshold \[N\]. All slices must have the
-/// length of `t`.
+/// Where a run starts in the interval from a sample that does not exceed
+/// (margins `(ga, ha)`) to one that does (`(gb, hb)`), as a fraction of the
+/// interval: the earlier of the crossings that happen (`g` rising through 0,
+/// `h` falling through 0).
+pub(crate) fn entry_fraction((ga, ha): (f64, f64), (gb, hb): (f64, f64)) -> f64 {
+    crossing_or(gb > 0.0, ga, gb, 1.0).min(crossing_or(hb <= 0.0, ha, hb, 1.0))
+}
+
+/// Where a run ends in the interval from its last sample (margins
+/// `(ga, ha)`) to the next one, which does not exceed (`(gb, hb)`): the
+/// later of the crossings that happen.
+pub(crate) fn exit_fraction((ga, ha): (f64, f64), (gb, hb): (f64, f64)) -> f64 {
+    crossing_or(ga > 0.0, ga, gb, 0.0).max(crossing_or(ha <= 0.0, ha, hb, 0.0))
+}
+
+/// `v` at the fraction `frac` of the interval from sample `i - 1` to `i`,
+/// linearly (exactly `v[i - 1]` at 0).
+#[inline(always)]
+pub(crate) fn interpolate(v: &[f64], i: usize, frac: f64) -> f64 {
+    if frac == 0.0 {
+        v[i - 1]
+    } else {
+        v[i - 1] + frac * (v[i] - v[i - 1])
+    }
+}
+
+/// All runs of one wheel over `limit`, by the definition in the module
+/// docs: `t` the time base \[s\], `s` the running distance \[m\] when
+/// known, `y` and `q` the wheel's lateral force and load \[N\], `q_eps` the
+/// unloaded threshold \[N\]. All slices must have the length of `t`.
 pub fn exceedance_runs(
     t: &[f64],
     s: Option<&[f64]>,
@@ -319,18 +151,74 @@ pub fn exceedance_runs(
             "exceedance runs: channels of unequal length for a time base of {n} samples"
         )));
     }
-    let ch = Channels {
-        t,
-        s,
-        y,
-        q,
-        base: 0,
-        q_eps,
-    };
-    let mut tracker = RunTracker::new(limit);
-    if n > 0 {
-        tracker.begin(&ch);
-        tracker.scan(&ch, 1, n);
+    let over = |k: usize| exceeds(limit, y[k], q[k], q_eps);
+    let mut runs = Vec::new();
+    let mut k = 0;
+    while k < n {
+        if !over(k) {
+            k += 1;
+            continue;
+        }
+        let first = k;
+        while k + 1 < n && over(k + 1) {
+            k += 1;
+        }
+        runs.push(run(t, s, y, q, q_eps, limit, (first, k)));
+        k += 1;
     }
-    Ok(tracker.finish(&ch))
+    let t0_s = runs.iter().map(Run::duration).fold(0.0, f64::max);
+    Ok(RunSummary { limit, runs, t0_s })
+}
+
+/// The run of the exceeding samples `first..=last` (a maximal stretch).
+fn run(
+    t: &[f64],
+    s: Option<&[f64]>,
+    y: &[f64],
+    q: &[f64],
+    q_eps: f64,
+    limit: f64,
+    (first, last): (usize, usize),
+) -> Run {
+    let n = t.len();
+    let m = |k: usize| margins(limit, y[k], q[k], q_eps);
+    let at = |i: usize, f: f64| (interpolate(t, i, f), s.map(|s| interpolate(s, i, f)));
+    let (start_t, start_s) = if first == 0 {
+        (t[0], s.map(|s| s[0]))
+    } else {
+        at(first, entry_fraction(m(first - 1), m(first)))
+    };
+    let (end_t, end_s) = if last == n - 1 {
+        (t[n - 1], s.map(|s| s[n - 1]))
+    } else {
+        at(last + 1, exit_fraction(m(last), m(last + 1)))
+    };
+    // The highest loaded Y/Q, the first of equal ones.
+    let mut peak: Option<RunPeak> = None;
+    for k in (first..=last).filter(|&k| q[k] > q_eps) {
+        let yq = y[k] / q[k];
+        if peak.is_none_or(|p| yq > p.yq) {
+            peak = Some(RunPeak {
+                yq,
+                t: t[k],
+                s: s.map(|s| s[k]),
+            });
+        }
+    }
+    // Every interval the run covers, the ones into and out of it included.
+    let unloaded_s = (first.max(1)..=(last + 1).min(n - 1))
+        .map(|k| unloaded_in_interval(q[k - 1], q[k], q_eps, t[k] - t[k - 1]))
+        .fold(0.0, |acc, part| acc + part);
+    Run {
+        start_t,
+        end_t,
+        start_s,
+        end_s,
+        peak,
+        unloaded_s,
+        censored_start: first == 0,
+        censored_end: last == n - 1,
+        first_sample: first,
+        last_sample: last,
+    }
 }

@@ -159,6 +159,44 @@ impl IntervalPart {
     }
 }
 
+/// The unloaded time \[s\] of one sample interval of length `dt` \[s\]
+/// whose wheel loads are `q_a` and `q_b` \[N\] at its ends: where the
+/// linear interpolant of `Q` is at or below `q_eps` (paper section 4.2.2
+/// (3): the time with `Q = 0` counts).
+#[inline(always)]
+pub(crate) fn unloaded_in_interval(q_a: f64, q_b: f64, q_eps: f64, dt: f64) -> f64 {
+    IntervalPart::of_margins(q_a - q_eps, q_b - q_eps, dt).len(dt)
+}
+
+/// The time \[s\] a wheel is unloaded over a record: the sum of
+/// [`unloaded_in_interval`] over its intervals (`t` the time base \[s\], `q`
+/// the wheel load \[N\], `q_eps` the unloaded threshold \[N\]).
+pub fn unloaded_time(t: &[f64], q: &[f64], q_eps: f64) -> f64 {
+    (1..t.len().min(q.len()))
+        .map(|i| unloaded_in_interval(q[i - 1], q[i], q_eps, t[i] - t[i - 1]))
+        .fold(0.0, |acc, part| acc + part)
+}
+
+/// The time \[s\] either wheel of an axle is unloaded (where its axle sum
+/// is undefined): per interval the union of the two wheels' unloaded parts.
+/// `q_left`, `q_right` \[N\] with their thresholds `eps_left`, `eps_right`
+/// \[N\], on the time base `t` \[s\].
+pub fn either_unloaded_time(
+    t: &[f64],
+    (q_left, eps_left): (&[f64], f64),
+    (q_right, eps_right): (&[f64], f64),
+) -> f64 {
+    let part = |q: &[f64], eps: f64, i: usize, dt: f64| {
+        IntervalPart::of_margins(q[i - 1] - eps, q[i] - eps, dt)
+    };
+    (1..t.len())
+        .map(|i| {
+            let dt = t[i] - t[i - 1];
+            part(q_left, eps_left, i, dt).union_len(part(q_right, eps_right, i, dt), dt)
+        })
+        .fold(0.0, |acc, part| acc + part)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,10 +1,12 @@
-//! The record's time base and running distance: validation, distance from
-//! speed, and the sampling rate filters need.
+//! The record's time base and running distance: what makes them valid,
+//! distance from speed (the trapezoid rule), speed from distance, and the
+//! sampling rate filters need. The evaluation checks long channels with the
+//! vector reductions of `engine/time_base.rs` first and reports what is
+//! wrong with these definitions.
 
 use std::borrow::Cow;
 
 use crate::error::{CriteriaError, Result};
-use crate::engine::lanes;
 use crate::record::{Position, Record};
 
 /// Where the running distance of an evaluation came from.
@@ -19,20 +21,33 @@ pub enum PositionSource {
     Unavailable,
 }
 
-/// Checks that the time base is finite and strictly increasing.
-pub fn validate_time(t: &[f64]) -> Result<()> {
-    let (finite, step) = lanes::finite_and_min_step(t);
-    if !finite {
-        return Err(non_finite(t, "time"));
+/// What is wrong with a time base \[s\], if anything: its first value that
+/// is not finite, else the first sample that does not increase on the
+/// previous one (a time base is finite and strictly increasing).
+pub(crate) fn time_error(t: &[f64]) -> Option<CriteriaError> {
+    if t.iter().any(|v| !v.is_finite()) {
+        return Some(non_finite(t, "time"));
     }
-    if step > 0.0 {
-        return Ok(());
-    }
-    let i = t.windows(2).position(|w| w[1] <= w[0]).unwrap_or(0);
-    Err(CriteriaError::TimeNotIncreasing {
+    let i = t.windows(2).position(|w| w[1] <= w[0])?;
+    Some(CriteriaError::TimeNotIncreasing {
         index: i + 1,
         prev: t[i],
         t: t[i + 1],
+    })
+}
+
+/// What is wrong with a distance channel \[m\], if anything: its first
+/// value that is not finite, else the first sample below the previous one
+/// (running distance never decreases).
+pub(crate) fn distance_error(s: &[f64]) -> Option<CriteriaError> {
+    if s.iter().any(|v| !v.is_finite()) {
+        return Some(non_finite(s, "distance"));
+    }
+    let i = s.windows(2).position(|w| w[1] < w[0])?;
+    Some(CriteriaError::DistanceDecreasing {
+        index: i + 1,
+        prev: s[i],
+        s: s[i + 1],
     })
 }
 
@@ -72,16 +87,17 @@ pub fn distance_from_speed(t: &[f64], v: &[f64]) -> Result<Vec<f64>> {
     if ok {
         return Ok(s);
     }
-    validate_time(t)?;
-    let (finite, _) = lanes::finite_and_min(v);
-    if !finite {
+    if let Some(e) = time_error(t) {
+        return Err(e);
+    }
+    if v.iter().any(|x| !x.is_finite()) {
         return Err(non_finite(v, "speed"));
     }
     let index = v.iter().position(|&x| x < 0.0).unwrap_or(0);
     Err(CriteriaError::SpeedNegative { index, v: v[index] })
 }
 
-fn length_matches(values: &[f64], expected: usize, channel: &'static str) -> Result<()> {
+pub(crate) fn length_matches(values: &[f64], expected: usize, channel: &'static str) -> Result<()> {
     if values.len() == expected {
         Ok(())
     } else {
@@ -91,39 +107,6 @@ fn length_matches(values: &[f64], expected: usize, channel: &'static str) -> Res
             len: values.len(),
             expected,
         })
-    }
-}
-
-/// The running distance of a record, borrowed from its distance channel or
-/// integrated from its speed channel; `None` when it has neither. Checks the
-/// time base on the way.
-pub fn running_distance(record: &Record) -> Result<(PositionSource, Option<Cow<'_, [f64]>>)> {
-    let n = record.len();
-    if !matches!(record.position, Position::Speed(_)) {
-        validate_time(&record.time)?;
-    }
-    match &record.position {
-        Position::Distance(s) => {
-            length_matches(s, n, "distance")?;
-            let (finite, step) = lanes::finite_and_min_step(s);
-            if !finite {
-                return Err(non_finite(s, "distance"));
-            }
-            if step < 0.0 {
-                let i = s.windows(2).position(|w| w[1] < w[0]).unwrap_or(0);
-                return Err(CriteriaError::DistanceDecreasing {
-                    index: i + 1,
-                    prev: s[i],
-                    s: s[i + 1],
-                });
-            }
-            Ok((PositionSource::DistanceChannel, Some(Cow::Borrowed(s))))
-        }
-        Position::Speed(v) => {
-            let s = distance_from_speed(&record.time, v)?;
-            Ok((PositionSource::SpeedIntegrated, Some(Cow::Owned(s))))
-        }
-        Position::None => Ok((PositionSource::Unavailable, None)),
     }
 }
 
@@ -188,17 +171,13 @@ mod tests {
     #[test]
     fn long_integration_matches_the_closed_form() {
         // A long record: rounding in the running sum stays negligible.
-        let n = 3 * lanes::PAR_CHUNK + 17;
+        // Several of the parallel check's chunks (2^18 samples).
+        let chunk = 1 << 18;
+        let n = 3 * chunk + 17;
         let t: Vec<f64> = (0..n).map(|i| i as f64 * 1e-3).collect();
         let v: Vec<f64> = t.iter().map(|t| 2.0 + 3.0 * t).collect();
         let s = distance_from_speed(&t, &v).unwrap();
-        for i in [
-            1,
-            lanes::PAR_CHUNK - 1,
-            lanes::PAR_CHUNK,
-            2 * lanes::PAR_CHUNK + 5,
-            n - 1,
-        ] {
+        for i in [1, chunk - 1, chunk, 2 * chunk + 5, n - 1] {
             let exact = 2.0 * t[i] + 1.5 * t[i] * t[i];
             assert!(
                 (s[i] - exact).abs() < 1e-9 * exact.max(1.0),
@@ -206,19 +185,6 @@ mod tests {
                 s[i]
             );
         }
-    }
-
-    #[test]
-    fn time_must_increase() {
-        let err = validate_time(&[0.0, 0.1, 0.1]).unwrap_err();
-        assert_eq!(
-            err,
-            CriteriaError::TimeNotIncreasing {
-                index: 2,
-                prev: 0.1,
-                t: 0.1
-            }
-        );
     }
 
     #[test]

@@ -20,16 +20,18 @@
 //! averaged ratio first (the mean of instantaneous Y/Q), as in EN practice
 //! (`docs/presets-sources.md` §2.4).
 //!
-//! # Cost
-//! One pass, O(1) work per sample (`sliding.rs`): running sums of the
-//! integral and the loaded length (prefix sums in streaming form), taken in
-//! vector lanes between window edges; at each edge (rare) their values are
-//! interpolated and kept in a queue of the open windows. Where each edge
-//! falls among the samples is found once per record, for all wheels.
+//! # Here and in the evaluation
+//! [`sliding_mean`] is the definition written out window by window. The
+//! evaluation computes the same windows in one pass, O(1) work per sample
+//! (`engine/sliding.rs`): running sums of the integral and the loaded
+//! length (prefix sums in streaming form), taken in vector lanes between
+//! window edges; at each edge their values are interpolated and kept in a
+//! queue of the open windows. Both count and value the windows with
+//! [`window_count`] and [`window_value`]; the means agree to the rounding of
+//! the running sums (the property tests check it).
 
 use crate::error::{CriteriaError, Result};
 use crate::formulas::indices::Ratio;
-use crate::engine::sliding::{SlidingMean, UNLOADED, WindowGrid};
 
 /// The axis a window or a duration is measured along.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
@@ -150,9 +152,53 @@ pub struct WindowSummary {
     pub max: Option<WindowPeak>,
 }
 
-/// The sliding mean of a whole series (each sample's position and Y/Q).
-/// The evaluation pipeline runs the same accumulator fused with the other
-/// indices; this is the stand-alone form.
+/// Relative slack on window lengths and loaded fractions, for the rounding
+/// of sums (a window loaded over exactly half its length is defined, and a
+/// window that ends within it past the last sample still fits).
+pub(crate) const FULL_TOLERANCE: f64 = 1e-9;
+
+/// How many windows of `spec` fit in a record spanning `span` \[m or s\]
+/// (windows `[s0 + k step, s0 + k step + length]` while the window fits); an
+/// error when the spec is unusable or not even one window fits.
+pub(crate) fn window_count(spec: &WindowSpec, span: f64) -> Result<usize> {
+    if let Some(p) = spec.problem() {
+        return Err(CriteriaError::InvalidConfig(p));
+    }
+    if span.is_nan() || span < spec.length * (1.0 - FULL_TOLERANCE) {
+        return Err(CriteriaError::RecordShorterThanWindow {
+            domain: spec.domain.name(),
+            unit: spec.domain.unit(),
+            record_length: span,
+            window_length: spec.length,
+        });
+    }
+    Ok((((span - spec.length) / spec.step).max(0.0) + FULL_TOLERANCE).floor() as usize + 1)
+}
+
+/// The value of a window of `length` \[m or s\] whose loaded intervals
+/// cover `loaded` of it and hold the integral `area` of the values: their
+/// mean over the loaded length when at least half the window is loaded.
+/// Also whether the window is partial (lost any length to unloaded samples).
+pub(crate) fn window_value(area: f64, loaded: f64, length: f64) -> (WindowValue, bool) {
+    let fraction = (loaded / length).min(1.0);
+    let value = if fraction < 0.5 - FULL_TOLERANCE {
+        WindowValue::Undefined {
+            loaded_fraction: fraction,
+        }
+    } else {
+        WindowValue::Defined {
+            mean: area / loaded,
+            loaded_fraction: fraction,
+        }
+    };
+    (value, fraction < 1.0 - FULL_TOLERANCE)
+}
+
+/// The sliding windows of `spec` over a whole series, by the definition in
+/// the module docs: `position` \[m or s, in `spec.domain`\] of each sample,
+/// non-decreasing, and the sample's value (an unloaded sample has none).
+/// With [`Reducer::Rms`] each window's value is the root of the mean of the
+/// squared values. Returns the summary and every window.
 pub fn sliding_mean(
     spec: WindowSpec,
     position: &[f64],
@@ -165,20 +211,76 @@ pub fn sliding_mean(
             values.len()
         )));
     }
-    let grid = WindowGrid::new(spec, position)?;
-    let mut acc = SlidingMean::new(&grid, true);
-    let vals: Vec<f64> = values
+    let (s0, s_last) = (position[0], position[position.len() - 1]);
+    let windows = window_count(&spec, s_last - s0)?;
+    let f: Vec<Option<f64>> = values
         .iter()
-        .map(|r| r.value().unwrap_or(UNLOADED))
+        .map(|r| match spec.reducer {
+            Reducer::Mean => r.value(),
+            Reducer::Rms => r.value().map(|v| v * v),
+        })
         .collect();
-    let all_loaded = values.iter().all(|r| !r.is_unloaded());
-    acc.feed(
-        1,
-        (position[0], vals[0]),
-        &position[1..],
-        &vals[1..],
-        all_loaded,
-    );
-    let (summary, series) = acc.finish();
-    Ok((summary, series.unwrap_or_default()))
+    let mut summary = WindowSummary {
+        spec,
+        windows,
+        partial: 0,
+        undefined: 0,
+        max: None,
+    };
+    let mut series = Vec::with_capacity(windows);
+    for k in 0..windows {
+        let start = s0 + k as f64 * spec.step;
+        let end = start + spec.length;
+        let (area, loaded) = integral(position, &f, start, end);
+        let (mut value, partial) = window_value(area, loaded, spec.length);
+        if let (Reducer::Rms, WindowValue::Defined { mean, .. }) = (spec.reducer, &mut value) {
+            *mean = mean.max(0.0).sqrt();
+        }
+        summary.partial += usize::from(partial);
+        let centre = start + 0.5 * spec.length;
+        match value {
+            WindowValue::Undefined { .. } => summary.undefined += 1,
+            WindowValue::Defined { mean, .. } => {
+                if summary.max.is_none_or(|m| mean > m.mean) {
+                    summary.max = Some(WindowPeak {
+                        mean,
+                        start,
+                        centre,
+                        end,
+                    });
+                }
+            }
+        }
+        series.push(WindowMean {
+            start,
+            centre,
+            value,
+        });
+    }
+    Ok((summary, series))
+}
+
+/// The integral of the linear interpolant of `f` over `[a, b]` and the
+/// length it covers, over the sample intervals loaded at both ends (the
+/// trapezoid rule, each interval clipped to the window).
+fn integral(pos: &[f64], f: &[Option<f64>], a: f64, b: f64) -> (f64, f64) {
+    let (mut area, mut loaded) = (0.0, 0.0);
+    let first = pos.partition_point(|&p| p <= a).max(1);
+    for j in first..pos.len() {
+        let (sa, sb) = (pos[j - 1], pos[j]);
+        if sa >= b {
+            break;
+        }
+        let (Some(fa), Some(fb)) = (f[j - 1], f[j]) else {
+            continue;
+        };
+        let (lo, hi) = (sa.max(a), sb.min(b));
+        if hi <= lo {
+            continue;
+        }
+        let at = |x: f64| fa + (fb - fa) * (x - sa) / (sb - sa);
+        area += 0.5 * (at(lo) + at(hi)) * (hi - lo);
+        loaded += hi - lo;
+    }
+    (area, loaded)
 }

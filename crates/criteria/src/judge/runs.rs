@@ -2,11 +2,13 @@
 //! or a derived channel against its minimum run length or time (t0), and
 //! JNR's inverse-time limit on each run of a wheel.
 
-use crate::sets::criteria_set::{Criterion, DurationRule, LimitSense};
-use crate::formulas::duration::Run;
+use crate::sets::criterion::{Criterion, DurationRule};
+
 use crate::evaluation::WheelResult;
-use crate::judge::verdict::{Judgement, counts_unloaded};
+use crate::formulas::comparison::LimitSense;
+use crate::formulas::duration::Run;
 use crate::formulas::window::Domain;
+use crate::judge::judgement::{Judgement, counts_unloaded};
 
 pub(crate) fn wheel_runs(w: &WheelResult, limit: f64) -> &[Run] {
     w.runs

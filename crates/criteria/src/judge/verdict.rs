@@ -5,62 +5,32 @@
 
 use std::collections::BTreeMap;
 
-use crate::sets::criteria_set::{
-    Comparison, CriteriaSet, Criterion, LimitSense, Quantity, UnloadedPolicy,
-};
+use crate::sets::criteria_set::CriteriaSet;
+
+use crate::sets::criterion::Criterion;
+
+use crate::sets::quantity::Quantity;
+
+use crate::engine::plan::{Limit, Plan, Planned, Target};
+use crate::engine::plan_criteria::zone_unjudged;
 use crate::error::{CriteriaError, Result};
+use crate::evaluation::SignalResult;
+use crate::evaluation::SignalSubject;
 use crate::evaluation::{ChainResult, Skipped, Subject, Unbalance, Verdict, WheelResult};
+use crate::formulas::comparison::LimitSense;
+use crate::formulas::window::{Domain, WindowMean};
+use crate::judge::judgement::{Judgement, counts_unloaded};
 use crate::judge::runs::{judge_inverse_time, judge_runs, wheel_runs};
 use crate::judge::zones::{sections_with_windows, zone_value};
-use crate::sets::limit_rule::LimitRule;
-use crate::engine::plan::{Limit, Plan, Planned, Target, zone_unjudged};
 use crate::record::WheelId;
-use crate::engine::signal_pass::SignalResult;
-use crate::engine::signals::SignalSubject;
-use crate::formulas::window::{Domain, WindowMean};
-
-/// The parts of a verdict that depend on the quantity.
-pub(crate) struct Judgement {
-    pub value: f64,
-    pub limit: f64,
-    pub comparison: Comparison,
-    pub unit: &'static str,
-    pub threshold: Option<f64>,
-    pub at: (Option<f64>, Option<f64>),
-    /// Set when unloaded samples fail a value within its limit.
-    pub unloaded_note: Option<String>,
-    pub note: Option<String>,
-    /// The sense of the comparison (a run length is always at most).
-    pub sense: LimitSense,
-}
-
-impl Judgement {
-    pub(crate) fn plain(
-        value: f64,
-        limit: f64,
-        c: &Criterion,
-        at: (Option<f64>, Option<f64>),
-    ) -> Self {
-        Self {
-            value,
-            limit,
-            comparison: c.comparison,
-            unit: c.quantity.unit(),
-            threshold: None,
-            at,
-            unloaded_note: None,
-            note: None,
-            sense: c.sense,
-        }
-    }
-}
+use crate::sets::limit_rule::LimitRule;
 
 /// The verdicts of a set, and the criteria skipped in zones where none of
 /// their windows lies, or too few sections for the one-dimensional method
 /// (see [`sections_with_windows`]).
 /// Why `c` has nothing to judge in zone `z` from its windows `values`.
 fn too_few_windows(
-    c: &crate::sets::criteria_set::Criterion,
+    c: &crate::sets::criterion::Criterion,
     values: &[crate::formulas::window::WindowMean],
     z: &crate::sets::sections::ZoneSections,
 ) -> Option<String> {
@@ -197,23 +167,6 @@ fn signal_subject(sig: &SignalResult) -> (Subject, Option<u32>) {
             (Subject::Wheel(lead), Some(bogie))
         }
     }
-}
-
-impl Judgement {
-    /// Fails the judgement, with a note, when `samples` unloaded samples
-    /// (`seconds` long) count as exceeding under `c`'s policy.
-    fn with_unloaded(mut self, c: &Criterion, who: &str, seconds: f64, samples: usize) -> Self {
-        if samples > 0 && counts_unloaded(c) {
-            self.unloaded_note = Some(format!(
-                "{who} unloaded for {seconds:.6} s ({samples} samples), counted as exceeding"
-            ));
-        }
-        self
-    }
-}
-
-pub(crate) fn counts_unloaded(c: &Criterion) -> bool {
-    c.on_unloaded == UnloadedPolicy::Exceeds
 }
 
 /// Where a windowed value occurs, as (time, distance).

@@ -8,10 +8,12 @@
 //! unloaded samples are counted, and under `on_unloaded = "exceeds"` they
 //! fail the verdict of their zone (an unloaded sample is Y/Q = +inf).
 
-use crate::sets::criteria_set::{Criterion, LimitSense};
-use crate::sets::sections::{Section, ZoneSections};
+use crate::sets::criterion::Criterion;
+
+use crate::formulas::comparison::LimitSense;
 use crate::formulas::statistic::{PercentileMethod, Statistic, ZoneStatistic};
 use crate::formulas::window::{Domain, WindowMean, WindowValue};
+use crate::sets::sections::{Section, ZoneSections};
 
 /// A criterion's value over a zone (or the record).
 #[derive(Debug, Clone, PartialEq)]
@@ -104,7 +106,11 @@ fn tails(c: &Criterion, values: &[WindowMean]) -> Option<(f64, f64)> {
     }
     Some(match c.statistic {
         Statistic::Median => {
-            let m = crate::formulas::statistic::percentile(&mut vals, 50.0, PercentileMethod::HyndmanFan7);
+            let m = crate::formulas::statistic::percentile(
+                &mut vals,
+                50.0,
+                PercentileMethod::HyndmanFan7,
+            );
             (m, m)
         }
         Statistic::Percentile { p, method } => (

@@ -1,11 +1,15 @@
 //! What serde cannot check in a criterion: usable limits, windows, filters
 //! and durations, and which processing and limits each quantity takes.
 
-use crate::sets::criteria_set::{Criterion, LimitSense, Quantity};
+use crate::sets::criterion::Criterion;
+
+use crate::sets::quantity::Quantity;
+
+use crate::formulas::comparison::LimitSense;
 use crate::formulas::filter::{FilterSpec, MAX_ORDER};
-use crate::sets::limit_rule::LimitRule;
 use crate::formulas::statistic::Statistic;
 use crate::formulas::window::Reducer;
+use crate::sets::limit_rule::LimitRule;
 
 /// Why the criterion cannot be evaluated, if it cannot.
 pub(crate) fn criterion_problem(c: &Criterion) -> Option<String> {

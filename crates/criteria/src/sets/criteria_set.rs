@@ -1,17 +1,16 @@
 //! Criteria sets as data: the schema (serde + TOML), the built-in sets
-//! shipped with the crate (`src/presets/*.toml`), and user sets.
+//! shipped with the crate (`sets/presets/*.toml`), and user sets.
 //!
-//! A set is metadata plus a list of criteria. Each criterion names a
-//! [`Quantity`], an optional processing chain (a [`FilterSpec`], a
-//! [`WindowSpec`]), a [`Statistic`] over the record, a [`LimitRule`], a
-//! [`Comparison`], an optional [`DurationRule`] on the runs above the limit,
-//! and what unloaded samples mean for it ([`UnloadedPolicy`]). The other
-//! standards' presets extend these: derived quantities ([`Quantity`]),
-//! order statistics ([`Statistic`]), test zones and sections ([`ZoneDef`],
-//! [`ZoneStatistic`]), lower limits (`comparison = ">"`), minimum run lengths
-//! in distance or time, Prud'homme and inverse-time limits; files written
-//! for the first sets stay valid. A user set may `extends = "en14363"` a
-//! built-in one and replace criteria or zones by id (`set_toml.rs`).
+//! A set is metadata plus a list of criteria ([`Criterion`],
+//! `criterion.rs`). Each criterion names a quantity, an optional processing
+//! chain (a filter, a window), a statistic over the record, a limit rule, a
+//! comparison, an optional duration rule on the runs above the limit, and
+//! what unloaded samples mean for it. The other standards' presets extend
+//! these: derived quantities, order statistics, test zones and sections
+//! ([`ZoneDef`]), lower limits (`comparison = ">"`), minimum run lengths in
+//! distance or time, Prud'homme and inverse-time limits; files written for
+//! the first sets stay valid. A user set may `extends = "en14363"` a
+//! built-in one and replace criteria or zones by id (`extends.rs`).
 //!
 //! ```toml
 //! name = "rtri-dynamic"
@@ -27,289 +26,9 @@
 use std::collections::HashSet;
 
 use crate::error::{CriteriaError, Result};
-use crate::formulas::filter::FilterSpec;
-use crate::sets::limit_rule::LimitRule;
-pub use crate::sets::quantity::{Labels, Quantity, Scope};
-pub use crate::formulas::statistic::{PercentileMethod, Statistic, ZoneStatistic};
-use crate::formulas::window::{Domain, WindowSpec};
+use crate::sets::criterion::{Confidence, Criterion};
+use crate::sets::quantity::Labels;
 use crate::sets::zones::ZoneDef;
-
-/// How sure the values of a set are (`docs/presets-sources.md` §0).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum Confidence {
-    /// Confirmed in the source cited.
-    #[serde(alias = "confirmed")]
-    C,
-    /// Secondary source; the standard's text was not seen.
-    #[serde(alias = "secondary")]
-    S,
-    /// Unconfirmed: commonly quoted, check before relying on it.
-    #[serde(alias = "unconfirmed")]
-    U,
-    /// Inference or implementation advice.
-    #[serde(alias = "inference")]
-    I,
-    /// From the founding paper (Ishida & Matsuo 1999).
-    #[serde(alias = "paper")]
-    B,
-}
-
-impl Confidence {
-    /// The tag's letter, as printed beside values (`0.8 [U]`).
-    pub fn letter(self) -> &'static str {
-        match self {
-            Confidence::C => "C",
-            Confidence::S => "S",
-            Confidence::U => "U",
-            Confidence::I => "I",
-            Confidence::B => "B",
-        }
-    }
-
-    /// Whether the value is confirmed in a source (the standard's text or
-    /// the founding paper); the others are marked in every output.
-    pub fn is_confirmed(self) -> bool {
-        matches!(self, Confidence::C | Confidence::B)
-    }
-
-    pub fn meaning(self) -> &'static str {
-        match self {
-            Confidence::C => "confirmed in the source cited",
-            Confidence::S => "secondary source, standard not seen",
-            Confidence::U => "unconfirmed, check before relying on it",
-            Confidence::I => "inference or implementation advice",
-            Confidence::B => "from the founding paper (Ishida & Matsuo 1999)",
-        }
-    }
-}
-
-/// How a value is compared with its limit; the criterion passes when it holds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum Comparison {
-    #[serde(rename = "<=")]
-    AtMost,
-    #[serde(rename = "<")]
-    Below,
-}
-
-impl Comparison {
-    pub fn holds(self, value: f64, limit: f64) -> bool {
-        match self {
-            Comparison::AtMost => value <= limit,
-            Comparison::Below => value < limit,
-        }
-    }
-
-    pub fn symbol(self) -> &'static str {
-        match self {
-            Comparison::AtMost => "<=",
-            Comparison::Below => "<",
-        }
-    }
-}
-
-/// A rule on the runs above the limit (`duration.rs`). With one, a
-/// criterion's verdict is on the runs, and its limit only defines them.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-pub enum DurationRule {
-    /// The longest run (`t0` in time) must satisfy `comparison max`
-    /// (paper section 4.2.2: safe while `t0 <= 15 ms`).
-    LongestRun {
-        #[serde(default = "time_domain")]
-        domain: Domain,
-        /// \[s\] in time, \[m\] in distance.
-        max: f64,
-        comparison: Comparison,
-    },
-    /// The limit counts as exceeded only where the quantity stays beyond it
-    /// continuously for at least `length` (\[s\] in time, \[m\] in
-    /// distance): the criterion fails when a run lasts that long. FRA's "for
-    /// the time duration required to travel five feet" (49 CFR 238 App. C
-    /// (a)) is `domain = "distance", length = 1.524`; AAR's 50 ms is
-    /// `domain = "time", length = 0.05`. A run is continuous exceedance, not
-    /// a moving average (`docs/presets-sources.md` §3.1).
-    MinRunLength { domain: Domain, length: f64 },
-}
-
-impl DurationRule {
-    pub fn domain(&self) -> Domain {
-        match *self {
-            DurationRule::LongestRun { domain, .. } | DurationRule::MinRunLength { domain, .. } => {
-                domain
-            }
-        }
-    }
-
-    /// The longest run that passes, and how it is compared.
-    pub fn bound(&self) -> (f64, Comparison) {
-        match *self {
-            DurationRule::LongestRun {
-                max, comparison, ..
-            } => (max, comparison),
-            DurationRule::MinRunLength { length, .. } => (length, Comparison::Below),
-        }
-    }
-
-    pub(crate) fn problem(&self) -> Option<String> {
-        let (v, _) = self.bound();
-        (!(v.is_finite() && v >= 0.0))
-            .then(|| format!("duration limit {v} must be finite and >= 0"))
-    }
-}
-
-fn time_domain() -> Domain {
-    Domain::Time
-}
-
-/// Whether the limit is a maximum (the default) or a minimum of the
-/// quantity; written through the comparison (`"<="`, `"<"` or `">="`, `">"`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum LimitSense {
-    #[default]
-    Upper,
-    Lower,
-}
-
-impl LimitSense {
-    /// Whether `value` passes against `limit` under `comparison`.
-    pub fn holds(self, comparison: Comparison, value: f64, limit: f64) -> bool {
-        match self {
-            LimitSense::Upper => comparison.holds(value, limit),
-            LimitSense::Lower => comparison.holds(limit, value),
-        }
-    }
-
-    /// The relation as written: `<=`, `<`, `>=`, `>`.
-    pub fn symbol(self, comparison: Comparison) -> &'static str {
-        match (self, comparison) {
-            (LimitSense::Upper, c) => c.symbol(),
-            (LimitSense::Lower, Comparison::AtMost) => ">=",
-            (LimitSense::Lower, Comparison::Below) => ">",
-        }
-    }
-}
-
-/// What unloaded samples (Q <= q_eps) mean for a criterion's verdict.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum UnloadedPolicy {
-    /// They count as exceeding the limit (paper section 4.2.2 (3)): any
-    /// unloaded sample, or any window less than half loaded, fails.
-    #[default]
-    Exceeds,
-    /// They are left out (reported, but not judged).
-    Ignore,
-}
-
-/// One criterion of a set.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(
-    from = "crate::sets::criterion_toml::CriterionToml",
-    into = "crate::sets::criterion_toml::CriterionToml"
-)]
-pub struct Criterion {
-    /// Unique within its set (e.g. `yq_t0`).
-    pub id: String,
-    pub description: Option<String>,
-    pub quantity: Quantity,
-    pub filter: Option<FilterSpec>,
-    pub window: Option<WindowSpec>,
-    /// Over the record, or with `zones` over each test section.
-    pub statistic: Statistic,
-    pub limit: LimitRule,
-    pub comparison: Comparison,
-    /// Whether `limit` is a maximum or a minimum (`comparison = ">"`).
-    pub sense: LimitSense,
-    pub duration: Option<DurationRule>,
-    pub on_unloaded: UnloadedPolicy,
-    /// When true, missing inputs skip the criterion (reported as skipped)
-    /// instead of being an error.
-    pub optional: bool,
-    /// The set's test zones the criterion is judged in, one verdict per
-    /// zone; empty: the whole record.
-    pub zones: Vec<String>,
-    /// How a zone's section values become its value.
-    pub zone_statistic: ZoneStatistic,
-    /// How sure this criterion's values are; the set's tag when absent.
-    pub confidence: Option<Confidence>,
-    /// The clause of the standard, when known.
-    pub clause: Option<String>,
-    /// What about the criterion is not confirmed (shown by `derail presets`).
-    pub unconfirmed: Option<String>,
-}
-
-impl Criterion {
-    /// The criterion's confidence, falling back to its set's.
-    pub fn confidence_in(&self, set: &CriteriaSet) -> Confidence {
-        self.confidence.unwrap_or(set.confidence)
-    }
-
-    /// The zones it is judged in: its `zones`, or those of a by-zone limit.
-    pub fn zone_names(&self) -> Vec<&str> {
-        if let LimitRule::ByZone(table) = &self.limit
-            && self.zones.is_empty()
-        {
-            return table.iter().map(|z| z.zone.as_str()).collect();
-        }
-        self.zones.iter().map(String::as_str).collect()
-    }
-
-    /// Whether it is judged on the values of its windows (zones, order
-    /// statistics, minima) rather than on a running maximum.
-    pub fn needs_window_values(&self) -> bool {
-        self.window.is_some()
-            && (!self.zone_names().is_empty()
-                || self.statistic != Statistic::Max
-                || self.sense == LimitSense::Lower)
-    }
-
-    /// A plain label of the processing and statistic, for outputs.
-    pub fn statistic_label(&self) -> String {
-        let mut parts = Vec::new();
-        if let Some(FilterSpec::Butterworth { order, cutoff_hz }) = self.filter {
-            parts.push(format!(
-                "LP {cutoff_hz} Hz (Butterworth {order}, zero-phase)"
-            ));
-        }
-        if let Some(w) = self.window {
-            let reducer = match w.reducer {
-                crate::formulas::window::Reducer::Mean => "mean",
-                crate::formulas::window::Reducer::Rms => "rms",
-            };
-            parts.push(format!(
-                "{} {} {reducer} / {} {} steps",
-                w.length,
-                w.domain.unit(),
-                w.step,
-                w.domain.unit()
-            ));
-        }
-        match self.duration {
-            Some(DurationRule::LongestRun { domain, .. }) => {
-                parts.push(format!("longest run ({})", domain.name()))
-            }
-            Some(DurationRule::MinRunLength { domain, length }) => parts.push(format!(
-                "continuous exceedance of {length} {}",
-                domain.unit()
-            )),
-            None if matches!(self.limit, LimitRule::InverseTime { .. }) => {
-                parts.push("peak of each run against the inverse-time curve".into())
-            }
-            None => parts.push(self.statistic.label()),
-        }
-        if !self.zone_names().is_empty() {
-            parts.push(match self.zone_statistic {
-                ZoneStatistic::MaxOfSections if self.sense == LimitSense::Lower => {
-                    "minimum of sections".into()
-                }
-                z => z.label(),
-            });
-        }
-        parts.join(", ")
-    }
-}
 
 /// A named set of criteria with its provenance.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -392,7 +111,7 @@ impl CriteriaSet {
         };
         let plain: toml::Table = toml::from_str(text).map_err(toml_err)?;
         let set: CriteriaSet = if plain.contains_key("extends") {
-            let table = crate::sets::criterion_toml::resolve_extends(text, origin, Self::builtin_source)?;
+            let table = crate::sets::extends::resolve_extends(text, origin, Self::builtin_source)?;
             toml::Value::Table(table).try_into().map_err(toml_err)?
         } else {
             // From the text, so that errors keep their line numbers.
@@ -473,5 +192,12 @@ impl CriteriaSet {
             }
         }
         Ok(())
+    }
+}
+
+impl Criterion {
+    /// The criterion's confidence, falling back to its set's.
+    pub fn confidence_in(&self, set: &CriteriaSet) -> Confidence {
+        self.confidence.unwrap_or(set.confidence)
     }
 }

@@ -1,67 +1,22 @@
-//! Exceedance runs of a derived quantity (track shift force, net axle and
-//! truck-side L/V, vertical load ratios) over one limit, fed block by block.
-//!
-//! The quantity is `num / den` (a constant `den` for most; the sum of wheel
-//! loads for a truck-side L/V). A sample *violates* the limit when the
-//! criterion's comparison fails on it; without a division that is the sign
-//! of the margin `g`: `num - L den` for an upper limit, `|num| - L den` for a
-//! two-sided one, `L den - num` for a lower one (`den > 0`), violated when
-//! `g > 0`, or `g >= 0` under a strict comparison (`<`, `>`). A ratio whose
-//! denominator is at or below `eps` (the bogie side lifted) violates too, as
-//! an unloaded wheel does in `duration.rs` (paper section 4.2.2 (3)).
-//!
-//! Starts and ends are interpolated between the two samples that straddle a
-//! change, as in `duration.rs`: the zero crossing of the linear interpolant
-//! of `g` (or of `h = den - eps`), so a 1.524 m or a 50 ms run is resolved
-//! far below the sample interval.
+//! The streaming form of the runs of a derived quantity
+//! (`formulas/margin.rs`): a tracker per signal and limit that the pass over
+//! the derived channels (`signal_pass.rs`) feeds block by block, keeping
+//! only the open run and the previous sample's margins. A block that cannot
+//! violate and starts no run is skipped ([`may_violate`]). The margins,
+//! crossings and peaks are the formula's own ([`Threshold`]).
 
-use crate::sets::criteria_set::{Comparison, LimitSense};
+use crate::formulas::comparison::LimitSense;
 use crate::formulas::duration::{Run, RunPeak, RunSummary};
-use crate::formulas::indices::{IntervalPart, crossing_fraction};
+use crate::formulas::margin::{Threshold, at_fraction, unloaded_part};
 
-/// How one limit is applied to a quantity.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Threshold {
-    pub limit: f64,
-    pub sense: LimitSense,
-    pub comparison: Comparison,
-    pub two_sided: bool,
-}
-
-impl Threshold {
-    /// The margin `g` (positive beyond the limit) of `num / den`.
-    #[inline(always)]
-    pub fn margin(&self, num: f64, den: f64) -> f64 {
-        match (self.sense, self.two_sided) {
-            (LimitSense::Upper, false) => num - self.limit * den,
-            (LimitSense::Upper, true) => num.abs() - self.limit * den,
-            (LimitSense::Lower, _) => self.limit * den - num,
-        }
-    }
-
-    #[inline(always)]
-    fn beyond(&self, g: f64) -> bool {
-        g > 0.0 || (self.comparison == Comparison::Below && g == 0.0)
-    }
-
-    /// Whether a block whose values span `lo..=hi` may hold a violating
-    /// sample (with a little slack for the rounding of the ratio).
-    pub fn may_violate(&self, lo: f64, hi: f64) -> bool {
-        let slack = 1e-12 * self.limit.abs().max(1.0);
-        match (self.sense, self.two_sided) {
-            (LimitSense::Upper, false) => hi >= self.limit - slack,
-            (LimitSense::Upper, true) => hi.max(-lo) >= self.limit - slack,
-            (LimitSense::Lower, _) => lo <= self.limit + slack,
-        }
-    }
-
-    /// Whether `v` is worse than `w` (further beyond the limit).
-    fn worse(&self, v: f64, w: f64) -> bool {
-        match (self.sense, self.two_sided) {
-            (LimitSense::Upper, false) => v > w,
-            (LimitSense::Upper, true) => v.abs() > w.abs(),
-            (LimitSense::Lower, _) => v < w,
-        }
+/// Whether a block whose values span `lo..=hi` may hold a sample that
+/// violates `th` (with a little slack for the rounding of the ratio).
+pub(crate) fn may_violate(th: &Threshold, lo: f64, hi: f64) -> bool {
+    let slack = 1e-12 * th.limit.abs().max(1.0);
+    match (th.sense, th.two_sided) {
+        (LimitSense::Upper, false) => hi >= th.limit - slack,
+        (LimitSense::Upper, true) => hi.max(-lo) >= th.limit - slack,
+        (LimitSense::Lower, _) => lo <= th.limit + slack,
     }
 }
 
@@ -115,7 +70,7 @@ impl MarginTracker {
     }
 
     fn margins(&self, b: &Block, k: usize) -> (f64, f64) {
-        (self.threshold.margin(b.num[k], b.den[k]), b.den[k] - b.eps)
+        self.threshold.margins(b.num[k], b.den[k], b.eps)
     }
 
     /// Scans the block (every sample); [`MarginTracker::skip`] is the cheap
@@ -125,7 +80,7 @@ impl MarginTracker {
             let (g, h) = self.margins(b, k);
             let i = b.start + k;
             let (t, s) = (b.t[i], b.s.map(|s| s[i]));
-            let violating = h <= 0.0 || self.threshold.beyond(g);
+            let violating = self.threshold.violated((g, h));
             match (self.prev, violating == self.open.is_some()) {
                 (None, _) => {
                     if violating {
@@ -145,7 +100,7 @@ impl MarginTracker {
             }
             if let Some(open) = &mut self.open {
                 if let Some(&(_, ha, ta, _)) = self.prev.as_ref().filter(|_| open.first < i) {
-                    open.unloaded_s += IntervalPart::of_margins(ha, h, t - ta).len(t - ta);
+                    open.unloaded_s += unloaded_part(ha, h, t - ta);
                 }
                 let v = b.val[k];
                 if v > f64::NEG_INFINITY
@@ -178,44 +133,26 @@ impl MarginTracker {
         (gb, hb, tb, sb): (f64, f64, f64, Option<f64>),
         i: usize,
     ) {
-        let at = |f: f64| (ta + f * (tb - ta), sa.zip(sb).map(|(a, b)| a + f * (b - a)));
-        let beyond = |g| self.threshold.beyond(g);
+        let at = |f: f64| {
+            (
+                at_fraction(ta, tb, f),
+                sa.zip(sb).map(|(a, b)| at_fraction(a, b, f)),
+            )
+        };
+        let th = self.threshold;
         if entering {
-            // The earlier of the crossings that happen.
-            let fg = if beyond(gb) {
-                crossing_fraction(ga, gb)
-            } else {
-                1.0
-            };
-            let fh = if hb <= 0.0 {
-                crossing_fraction(ha, hb)
-            } else {
-                1.0
-            };
-            let (start_t, start_s) = at(fg.min(fh));
-            let unloaded_s = IntervalPart::of_margins(ha, hb, tb - ta).len(tb - ta);
+            let (start_t, start_s) = at(th.entry_fraction((ga, ha), (gb, hb)));
             self.open = Some(Open {
                 first: i,
                 start_t,
                 start_s,
                 peak: None,
-                unloaded_s,
+                unloaded_s: unloaded_part(ha, hb, tb - ta),
             });
         } else {
-            // The later of the crossings that happen.
-            let fg = if beyond(ga) {
-                crossing_fraction(ga, gb)
-            } else {
-                0.0
-            };
-            let fh = if ha <= 0.0 {
-                crossing_fraction(ha, hb)
-            } else {
-                0.0
-            };
-            let end = at(fg.max(fh));
+            let end = at(th.exit_fraction((ga, ha), (gb, hb)));
             let open = self.open.take().expect("leaving an open run");
-            let unloaded = IntervalPart::of_margins(ha, hb, tb - ta).len(tb - ta);
+            let unloaded = unloaded_part(ha, hb, tb - ta);
             self.close((b.t, b.s), open, i - 1, end, false, unloaded);
         }
     }

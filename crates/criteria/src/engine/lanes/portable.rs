@@ -1,6 +1,6 @@
-//! Reductions over slices written so that the compiler vectorises them:
-//! independent accumulators in a few lanes, branch-free bodies, one simple
-//! operation per loop. The hot loops of the evaluation are built from these.
+//! The portable reductions: written so that the compiler vectorises them,
+//! with independent accumulators in a few lanes, branch-free bodies, one
+//! simple operation per loop.
 
 use rayon::prelude::*;
 
@@ -8,7 +8,7 @@ const LANES: usize = 4;
 
 /// Samples per task of the parallel scans over whole channels (2 MiB: the
 /// second look at a chunk comes from cache).
-pub(crate) const PAR_CHUNK: usize = 1 << 18;
+const PAR_CHUNK: usize = 1 << 18;
 
 /// Folds `v` in lanes with `step(acc, x)`, then the lanes and the remainder
 /// with `join`.
@@ -28,12 +28,6 @@ fn fold_lanes(
     }
     let lanes = acc.into_iter().fold(init, &join);
     rest.iter().fold(lanes, |a, &x| step(a, x))
-}
-
-/// The smallest value (`+inf` for an empty slice). NaN never wins.
-pub(crate) fn min(v: &[f64]) -> f64 {
-    let pick = |a: f64, x: f64| if x < a { x } else { a };
-    fold_lanes(v, f64::INFINITY, pick, pick)
 }
 
 /// Whether every value is finite: `x * 0` is 0 for finite `x` and NaN for
@@ -138,40 +132,6 @@ pub(crate) fn mask_unloaded(
         low = low.min(q);
     }
     (top, low, cnt.iter().sum::<f64>() as usize + rest)
-}
-
-/// The ratios of a block, `y / q`, replaced by `unloaded` where `q <= eps`
-/// ([`divide_checked`] then [`mask_unloaded`]): the largest value, the
-/// smallest `q` and the unloaded count, or `None` if an input is not finite.
-/// One fused pass (`lanes_avx512.rs`) where the processor has AVX-512.
-#[inline]
-pub(crate) fn ratios(
-    y: &[f64],
-    q: &[f64],
-    eps: f64,
-    unloaded: f64,
-    out: &mut [f64],
-) -> Option<(f64, f64, usize)> {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the processor supports AVX-512F (checked above).
-        return unsafe { crate::engine::lanes_avx512::ratios(y, q, eps, unloaded, out) };
-    }
-    if !divide_checked(y, q, out) {
-        return None;
-    }
-    Some(mask_unloaded(out, q, eps, unloaded))
-}
-
-/// [`abs_sums_portable`], in one AVX-512 pass where the processor has it.
-#[inline]
-pub(crate) fn abs_sums(l: &[f64], r: &[f64], out: &mut [f64]) -> (f64, usize) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the processor supports AVX-512F (checked above).
-        return unsafe { crate::engine::lanes_avx512::abs_sums(l, r, out) };
-    }
-    abs_sums_portable(l, r, out)
 }
 
 /// `out = |l| + |r|` where neither is `-inf` (the kernel's unloaded mark),
@@ -387,13 +347,6 @@ pub(crate) fn finite_and_min_step(v: &[f64]) -> (bool, f64) {
         .reduce(|| (true, f64::INFINITY), |x, y| (x.0 && y.0, x.1.min(y.1)))
 }
 
-/// `(all finite, smallest value)` of a whole channel, chunks in parallel.
-pub(crate) fn finite_and_min(v: &[f64]) -> (bool, f64) {
-    v.par_chunks(PAR_CHUNK)
-        .map(|c| (all_finite(c), min(c)))
-        .reduce(|| (true, f64::INFINITY), |x, y| (x.0 && y.0, x.1.min(y.1)))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -401,7 +354,6 @@ mod tests {
     #[test]
     fn reductions_agree_with_plain_iterators() {
         let v: Vec<f64> = (0..37).map(|i| ((i * 7919) % 101) as f64 - 50.0).collect();
-        assert_eq!(min(&v), v.iter().copied().fold(f64::INFINITY, f64::min));
         let steps = v
             .windows(2)
             .map(|w| w[1] - w[0])
@@ -491,7 +443,7 @@ mod tests {
             .iter()
             .map(|x| if x.is_finite() { -x } else { *x })
             .collect();
-        let (smax, either) = abs_sums(&r, &neg, &mut out);
+        let (smax, either) = abs_sums_portable(&r, &neg, &mut out);
         assert_eq!((smax, either), (10.0, 3));
         let mut bad_y = y.clone();
         bad_y[10] = f64::NAN;

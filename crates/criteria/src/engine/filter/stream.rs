@@ -29,8 +29,8 @@
 //! whose outputs spill to level 3, made `--criteria all` on the 1-hour
 //! benchmark record some 20 % slower although they filter 10 % less.
 
+use crate::engine::filter::bank::{Coef, LANES, State};
 use crate::formulas::filter::Sos;
-use crate::engine::filter_bank::{Coef, LANES, State};
 
 /// Decay below which the backward pass's start no longer shows.
 const DECAY: f64 = 1e-20;
@@ -301,7 +301,7 @@ fn stretch_body<const S: usize, const AVX512: bool>(f: &mut StreamFilter, a: usi
         // SAFETY: only `stretch_avx512` sets AVX512, after detecting AVX-512F.
         #[cfg(target_arch = "x86_64")]
         unsafe {
-            crate::engine::filter_avx512::forward(c, st, &x, from, end, &mut f.fwd[done..])
+            crate::engine::filter::avx512::forward(c, st, &x, from, end, &mut f.fwd[done..])
         }
         #[cfg(not(target_arch = "x86_64"))]
         unreachable!("AVX-512 only on x86_64")
@@ -356,7 +356,7 @@ fn stretch_body<const S: usize, const AVX512: bool>(f: &mut StreamFilter, a: usi
         // SAFETY: as for the forward pass.
         #[cfg(target_arch = "x86_64")]
         unsafe {
-            crate::engine::filter_avx512::backward(c, st, fwd, out)
+            crate::engine::filter::avx512::backward(c, st, fwd, out)
         }
     } else {
         backward(c, st, fwd, out)

@@ -1,4 +1,4 @@
-//! The kernel's per-block passes (`lanes.rs`) fused and written for
+//! The kernel's per-block passes (`portable.rs`) fused and written for
 //! AVX-512, where the processor has it.
 //!
 //! # Why
@@ -14,14 +14,12 @@
 //! of the lanes; the unit tests compare both paths on blocks with unloaded,
 //! infinite and NaN samples.
 //!
-//! [`lanes::mask_unloaded`]: crate::engine::lanes::mask_unloaded
-
-#![cfg(target_arch = "x86_64")]
+//! [`lanes::mask_unloaded`]: super::portable::mask_unloaded
 
 use std::arch::x86_64::*;
 
 /// `out = y / q`, replaced by `unloaded` where `q <= eps`, as
-/// [`crate::engine::lanes::divide_checked`] then [`crate::engine::lanes::mask_unloaded`]:
+/// [`super::portable::divide_checked`] then [`super::portable::mask_unloaded`]:
 /// the largest value after masking, the smallest Q and the unloaded count;
 /// `None` if any input is not finite (`x * 0` is NaN exactly for infinities
 /// and NaN).
@@ -56,7 +54,7 @@ pub(crate) fn ratios(
         let v = _mm512_mask_blend_pd(loaded, unl, _mm512_div_pd(yv, qv));
         // SAFETY: as above.
         unsafe { _mm512_storeu_pd(out.as_mut_ptr().add(i), v) };
-        // `max_pd(v, mx)` is `if v > mx { v } else { mx }`, as in lanes.rs.
+        // `max_pd(v, mx)` is `if v > mx { v } else { mx }`, as in portable.rs.
         mx = _mm512_max_pd(v, mx);
         mn = _mm512_min_pd(qv, mn);
         count += (!loaded).count_ones();
@@ -80,7 +78,7 @@ pub(crate) fn ratios(
 }
 
 /// `out = |l| + |r|` where neither is `-inf`, else `-inf`, as
-/// [`crate::engine::lanes::abs_sums_portable`]: the largest sum and the count of samples
+/// [`super::portable::abs_sums_portable`]: the largest sum and the count of samples
 /// with an unloaded side.
 #[target_feature(enable = "avx512f")]
 pub(crate) fn abs_sums(l: &[f64], r: &[f64], out: &mut [f64]) -> (f64, usize) {
@@ -124,7 +122,7 @@ pub(crate) fn abs_sums(l: &[f64], r: &[f64], out: &mut [f64]) -> (f64, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::lanes;
+    use crate::engine::lanes::portable as lanes;
 
     fn block(n: usize) -> (Vec<f64>, Vec<f64>) {
         let y: Vec<f64> = (0..n).map(|i| ((i * 7919) % 211) as f64 - 100.0).collect();

@@ -22,7 +22,7 @@
 
 use std::arch::x86_64::*;
 
-use crate::engine::filter_bank::{Coef, LANES, State};
+use crate::engine::filter::bank::{Coef, LANES, State};
 
 /// A cascade's coefficients and state in registers.
 struct Regs<const S: usize> {
