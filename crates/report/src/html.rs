@@ -253,11 +253,3 @@ fn inline_svg(svg: &str, caption: &str) -> String {
         esc(caption)
     )
 }
-
-/// The anchor of a verdict's subject ("1L" or "axle 2").
-pub(crate) fn subject_anchor(v: &VerdictRow) -> String {
-    match v.subject.strip_prefix("axle ") {
-        Some(a) => format!("axle-{}", esc(a.trim())),
-        None => format!("wheel-{}", esc(&v.subject)),
-    }
-}

@@ -1,7 +1,6 @@
 //! The tables of the page: verdicts, skipped criteria, settings.
 
 use crate::format::{esc, ms, num, secs};
-use crate::html::subject_anchor;
 use crate::input::{SkippedRow, VerdictRow};
 use std::fmt::Write as _;
 
@@ -85,5 +84,13 @@ fn place(t: Option<f64>, s: Option<f64>) -> String {
         (Some(t), None) => format!("t = {} s", secs(t)),
         (None, Some(s)) => format!("s = {} m", secs(s)),
         (None, None) => String::new(),
+    }
+}
+
+/// The anchor of a verdict's subject ("1L" or "axle 2").
+fn subject_anchor(v: &VerdictRow) -> String {
+    match v.subject.strip_prefix("axle ") {
+        Some(a) => format!("axle-{}", esc(a.trim())),
+        None => format!("wheel-{}", esc(&v.subject)),
     }
 }

@@ -7,7 +7,7 @@
 
 use super::Outcome;
 use super::evaluate::load_set;
-use crate::output::table::Table;
+use crate::output::text::Table;
 use anyhow::{Context, Result};
 use derail_criteria::{CriteriaSet, Criterion, builtin_names};
 use std::fmt::Write;

@@ -8,7 +8,7 @@
 //! confidence mark is the criterion's own tag, so an unconfirmed value is
 //! never shown without its `[U]`.
 
-use super::table::{Table, amount};
+use super::text::{Table, amount};
 use super::{Run, Sink, atomic};
 use anyhow::Result;
 use derail_criteria::{

@@ -11,6 +11,7 @@ pub mod result_dir;
 pub mod series;
 pub mod summary;
 pub mod table;
+pub mod text;
 
 use derail_criteria::{CriteriaSet, Evaluation, Record};
 use derail_io::Provenance;
