@@ -20,7 +20,9 @@ use crate::vehicle::Bogie;
 /// A maximum at one sample.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct SamplePeak {
+    /// The value at the sample (in the quantity's unit).
     pub value: f64,
+    /// The sample (0-based).
     pub index: usize,
     /// Time \[s\].
     pub t: f64,
@@ -31,8 +33,10 @@ pub struct SamplePeak {
 /// The runs of one wheel over one Y/Q limit, with the criteria that use it.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct WheelRuns {
+    /// The ids of the criteria whose limit this is.
     pub criteria: Vec<String>,
     #[serde(flatten)]
+    /// The runs (times in \[s\], distances in \[m\]).
     pub summary: RunSummary,
 }
 
@@ -50,6 +54,7 @@ pub struct WheelSeries {
 /// The indices of one wheel over the whole record.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct WheelResult {
+    /// The wheel.
     pub id: WheelId,
     /// Static wheel load Q0 \[N\], when known.
     pub q0: Option<f64>,
@@ -59,6 +64,7 @@ pub struct WheelResult {
     pub yq_max: Option<SamplePeak>,
     /// Maximum dQ/Q0 (all samples); `None` when Q0 is unknown.
     pub dq_q0_max: Option<SamplePeak>,
+    /// Samples with the wheel unloaded (`Q <= q_eps`).
     pub unloaded_samples: usize,
     /// Time with the wheel unloaded \[s\] (interpolated crossings of q_eps).
     pub unloaded_s: f64,
@@ -68,6 +74,7 @@ pub struct WheelResult {
     /// Runs per Y/Q limit. The first entry is the set's `t0`: the first
     /// criterion with a duration rule, else the first instantaneous one.
     pub runs: Vec<WheelRuns>,
+    /// The per-sample series, when asked for ([`crate::EvalConfig::series`]).
     pub series: Option<WheelSeries>,
     /// The values of each window (same order as `windows`) whose criteria
     /// judge them by zones or order statistics; `None` for the others.
@@ -101,29 +108,45 @@ pub enum StaticLoadOrigin {
     /// ([`crate::EvalConfig::measured_static_loads`]).
     Measured,
     /// Mean wheel loads over the caller's stretch `from_s..=to_s` \[s\].
-    Stretch { from_s: f64, to_s: f64 },
+    Stretch {
+        /// Start of the stretch \[s\].
+        from_s: f64,
+        /// End of the stretch \[s\].
+        to_s: f64,
+    },
     /// Mean wheel loads over the longest standstill found in the record \[s\].
-    Stationary { from_s: f64, to_s: f64 },
+    Stationary {
+        /// Start of the standstill \[s\].
+        from_s: f64,
+        /// End of the standstill \[s\].
+        to_s: f64,
+    },
 }
 
 /// Static wheel load unbalance K of an axle.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Unbalance {
+    /// K = max(QL0, QR0) / min(QL0, QR0), at least 1.
     pub k: f64,
+    /// Static load of the left wheel \[N\].
     pub ql0: f64,
+    /// Static load of the right wheel \[N\].
     pub qr0: f64,
+    /// Where the static loads came from.
     pub origin: StaticLoadOrigin,
 }
 
 /// The indices of one axle over the whole record.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct AxleResult {
+    /// The axle's number.
     pub axle: u32,
     /// Maximum of |Y/Q|_L + |Y/Q|_R where both wheels are loaded; `None`
     /// when the axle lacks a wheel or is never fully loaded.
     pub sum_abs_yq_max: Option<SamplePeak>,
     /// Samples / time \[s\] with either wheel unloaded (left out of the max).
     pub either_unloaded_samples: usize,
+    /// Time \[s\] with either wheel unloaded (interpolated).
     pub either_unloaded_s: f64,
     /// K, when the static loads are known.
     pub k: Option<Unbalance>,
@@ -134,8 +157,11 @@ pub struct AxleResult {
 /// A filter as applied: the spec, the sampling rate, the sections.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct FilterUsed {
+    /// The filter as the criteria set writes it.
     pub spec: FilterSpec,
+    /// The record's sampling rate \[Hz\].
     pub fs_hz: f64,
+    /// The second-order sections designed for that rate.
     pub sos: Sos,
     /// Samples of odd extension at each end.
     pub padlen: usize,
@@ -147,9 +173,17 @@ pub struct FilterUsed {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SignalSubject {
+    /// A wheel (dQ/Q0, vertical load ratio).
     Wheel(WheelId),
+    /// An axle by number (track shift force, net axle L/V).
     Axle(u32),
-    TruckSide { bogie: u32, side: Side },
+    /// One side of one bogie.
+    TruckSide {
+        /// The bogie's number.
+        bogie: u32,
+        /// The side.
+        side: Side,
+    },
 }
 
 impl std::fmt::Display for SignalSubject {
@@ -167,28 +201,39 @@ impl std::fmt::Display for SignalSubject {
 /// The runs of a derived channel beyond one limit.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SignalRuns {
+    /// The ids of the criteria whose limit this is.
     pub criteria: Vec<String>,
+    /// Whether the limit is a maximum or a minimum.
     pub sense: LimitSense,
+    /// How the value is compared with the limit.
     pub comparison: Comparison,
     #[serde(flatten)]
+    /// The runs beyond the limit (times in \[s\], distances in \[m\]; a run's peak is its value furthest beyond).
     pub summary: RunSummary,
 }
 
 /// A derived channel over the whole record.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SignalResult {
+    /// The derived quantity.
     pub quantity: Quantity,
+    /// The wheel, axle or bogie side it is computed for.
     pub subject: SignalSubject,
     /// The wheels it is computed from (the leading one first).
     pub wheels: Vec<WheelId>,
     /// The static axle load \[N\] that normalises it, when it has one.
     pub p0: Option<f64>,
+    /// The largest defined value (in the quantity's unit).
     pub max: Option<SamplePeak>,
+    /// The smallest defined value.
     pub min: Option<SamplePeak>,
     /// Samples and time \[s\] with the denominator unloaded (truck-side L/V).
     pub unloaded_samples: usize,
+    /// Time \[s\] with the denominator unloaded (interpolated).
     pub unloaded_s: f64,
+    /// The runs beyond each distinct limit of its criteria.
     pub runs: Vec<SignalRuns>,
+    /// The sliding windows of its criteria.
     pub windows: Vec<WindowSummary>,
     /// The values of each window, for the section statistics.
     #[serde(skip)]
@@ -199,8 +244,11 @@ pub struct SignalResult {
 /// filter setting). `chains[0]` of an [`Evaluation`] is the primary one.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ChainResult {
+    /// The filter of the chain; `None`: the raw signals.
     pub filter: Option<FilterUsed>,
+    /// Every wheel, in record order.
     pub wheels: Vec<WheelResult>,
+    /// Every axle, by number.
     pub axles: Vec<AxleResult>,
     /// The derived channels of the chain's criteria (track shift force,
     /// truck-side L/V, ...), each over the whole record.
@@ -210,12 +258,15 @@ pub struct ChainResult {
 /// The settings the evaluation actually used.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ConfigUsed {
+    /// When a wheel counted as unloaded.
     pub unloaded: UnloadedThreshold,
     /// The user's explicit Y/Q limit replacing flange-angle tables.
     pub yq_limit_override: Option<f64>,
+    /// Where the running distance came from.
     pub position: PositionSource,
     /// Every window of the criteria, each once.
     pub windows: Vec<WindowSpec>,
+    /// Where the static loads of K came from.
     pub static_loads: StaticLoadSource,
 }
 
@@ -223,7 +274,9 @@ pub struct ConfigUsed {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Subject {
+    /// A wheel (or, with a bogie, the leading wheel of a truck side).
     Wheel(WheelId),
+    /// An axle by number.
     Axle(u32),
 }
 
@@ -232,13 +285,19 @@ pub enum Subject {
 pub struct Verdict {
     /// The criteria set (`preset` in summary.json).
     pub preset: String,
+    /// The criterion's id.
     pub criterion: String,
+    /// The wheel or axle judged.
     pub subject: Subject,
+    /// What the criterion measures.
     pub quantity: Quantity,
     /// The judged value: the statistic, or the longest run for a duration rule.
     pub value: f64,
+    /// The limit, in the unit of `value`.
     pub limit: f64,
+    /// How `value` is compared with `limit`.
     pub comparison: Comparison,
+    /// Whether the criterion holds (unloaded samples counted as its policy says).
     pub pass: bool,
     /// Unit of value and limit ("" for ratios, "s" or "m" for runs).
     pub unit: &'static str,
@@ -246,6 +305,7 @@ pub struct Verdict {
     pub threshold: Option<f64>,
     /// Where the value occurs (time \[s\], distance \[m\]) when it has a place.
     pub at_t: Option<f64>,
+    /// Running distance \[m\] where the value occurs, when it has one.
     pub at_s: Option<f64>,
     /// Why a value within its limit still fails (unloaded samples), etc.
     pub note: Option<String>,
@@ -282,19 +342,28 @@ impl Verdict {
 /// A criterion not judged because an optional input was missing.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Skipped {
+    /// The criteria set.
     pub preset: String,
+    /// The criterion's id.
     pub criterion: String,
+    /// Why it was not judged.
     pub reason: String,
 }
 
 /// Provenance of the criteria set.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SetInfo {
+    /// The set's name (`rtri-dynamic`).
     pub name: String,
+    /// Its title.
     pub title: Option<String>,
+    /// The standard or paper it follows.
     pub standard: Option<String>,
+    /// The edition of that source.
     pub edition: Option<String>,
+    /// The clauses it implements.
     pub clause: Option<String>,
+    /// How sure its values are.
     pub confidence: Confidence,
     /// The lettering of the standard (Y/Q, Q/P, L/V).
     pub labels: Labels,
@@ -305,16 +374,22 @@ pub struct SetInfo {
 /// Everything one evaluation of a record against a criteria set produced.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Evaluation {
+    /// The criteria set.
     pub set: SetInfo,
+    /// Samples in the record.
     pub samples: usize,
+    /// Duration covered by the record \[s\].
     pub duration_s: f64,
+    /// The settings actually used.
     pub config: ConfigUsed,
     /// One per distinct filter setting; `chains[0]` is the primary one (the
     /// first criterion's). Empty for a set of static criteria only.
     pub chains: Vec<ChainResult>,
     /// K per axle, when known (also copied into each chain's axles).
     pub unbalance: Vec<(u32, Unbalance)>,
+    /// Every criterion judged for every wheel, axle, bogie side and zone.
     pub verdicts: Vec<Verdict>,
+    /// The criteria not judged, with why.
     pub skipped: Vec<Skipped>,
     /// The sections of every test zone the set's criteria use.
     pub zones: Vec<ZoneSections>,
@@ -325,10 +400,15 @@ pub struct Evaluation {
 /// One exceedance event (a row of events.csv).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Event<'a> {
+    /// The wheel.
     pub wheel: WheelId,
+    /// The Y/Q limit the run exceeds.
     pub limit: f64,
+    /// The criteria using that limit.
     pub criteria: &'a [String],
+    /// The chain's filter, if any.
     pub filter: Option<&'a FilterUsed>,
+    /// The run (times in \[s\], distances in \[m\]).
     pub run: &'a Run,
 }
 

@@ -69,7 +69,7 @@
 //! it separately), and counts as time above the limit in runs (paper section
 //! 4.2.2 (3)).
 
-// MISSING_DOCS_LATER
+#![warn(missing_docs, unreachable_pub)]
 
 pub mod convention;
 mod engine;
@@ -115,7 +115,7 @@ pub use record::{AuxChannel, Position, Record, Side, WheelChannels, WheelId};
 pub use sets::criteria_set::{CriteriaSet, builtin_names};
 pub use sets::criterion::{Confidence, Criterion, DurationRule, UnloadedPolicy};
 pub use sets::limit_rule::{FlangeStep, LimitRule, WheelLoadReductionLimit, ZoneLimit};
-pub use sets::quantity::{Labels, Quantity, Scope};
+pub use sets::quantity::{Labels, Quantity};
 pub use sets::sections::{Section, TrackSection, ZoneSections};
 pub use sets::zones::{Condition, ZoneDef};
 pub use vehicle::Bogie;

@@ -11,7 +11,9 @@ use std::fmt;
 )]
 #[serde(rename_all = "lowercase")]
 pub enum Side {
+    /// The left wheel, looking in the running direction.
     Left,
+    /// The right wheel.
     Right,
 }
 
@@ -42,6 +44,7 @@ impl Side {
         }
     }
 
+    /// The other side.
     pub fn other(self) -> Side {
         match self {
             Side::Left => Side::Right,
@@ -54,11 +57,14 @@ impl Side {
 /// displayed as `"1L"`, `"2R"`, ...
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct WheelId {
+    /// Axle number, 1-based from the leading end.
     pub axle: u32,
+    /// Side of the axle.
     pub side: Side,
 }
 
 impl WheelId {
+    /// The wheel on `side` of `axle`.
     pub fn new(axle: u32, side: Side) -> Self {
         Self { axle, side }
     }
@@ -80,6 +86,7 @@ impl fmt::Display for WheelId {
 /// The force channels of one wheel, sampled on the record's time base.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WheelChannels {
+    /// The wheel.
     pub id: WheelId,
     /// Lateral force Y [N], positive pushing the flange toward its rail.
     pub y: Vec<f64>,
@@ -107,8 +114,11 @@ pub enum Position {
 /// A named auxiliary channel (curve radius, wheel rise, ...), SI units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AuxChannel {
+    /// The channel's name (`curvature`, `radius`, ...).
     pub name: String,
+    /// Its SI unit (`1/m`, `m`, ...).
     pub unit: String,
+    /// One value per sample of the time base.
     pub values: Vec<f64>,
 }
 
@@ -117,16 +127,21 @@ pub struct AuxChannel {
 pub struct Record {
     /// Time [s], strictly increasing.
     pub time: Vec<f64>,
+    /// Where along the track each sample was taken.
     pub position: Position,
+    /// The wheels' force channels.
     pub wheels: Vec<WheelChannels>,
+    /// Auxiliary channels (track geometry, ...).
     pub aux: Vec<AuxChannel>,
 }
 
 impl Record {
+    /// Number of samples.
     pub fn len(&self) -> usize {
         self.time.len()
     }
 
+    /// Whether the record has no samples.
     pub fn is_empty(&self) -> bool {
         self.time.is_empty()
     }
@@ -139,10 +154,12 @@ impl Record {
         }
     }
 
+    /// The channels of wheel `id`.
     pub fn wheel(&self, id: WheelId) -> Option<&WheelChannels> {
         self.wheels.iter().find(|w| w.id == id)
     }
 
+    /// The auxiliary channel called `name`.
     pub fn aux(&self, name: &str) -> Option<&AuxChannel> {
         self.aux.iter().find(|c| c.name == name)
     }

@@ -6,7 +6,9 @@ use crate::record::{Record, Side, WheelId};
 /// One bogie (truck) and its axles.
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
 pub struct Bogie {
+    /// The bogie's number.
     pub id: u32,
+    /// Its axles' numbers.
     pub axles: Vec<u32>,
 }
 
@@ -36,7 +38,7 @@ pub(crate) struct StaticLoads<'a> {
 impl StaticLoads<'_> {
     /// Static load of a wheel \[N\] (49 CFR 238 App. C's "static vertical
     /// wheel load").
-    pub fn wheel(&self, id: WheelId) -> Option<f64> {
+    pub(crate) fn wheel(&self, id: WheelId) -> Option<f64> {
         self.measured
             .iter()
             .find(|(w, _)| *w == id)
@@ -47,7 +49,7 @@ impl StaticLoads<'_> {
 
     /// Static axle load P0 \[N\]: the sum of its two static wheel loads
     /// (Prud'homme's P0, FRA's "static vertical axle load").
-    pub fn axle(&self, axle: u32) -> Option<f64> {
+    pub(crate) fn axle(&self, axle: u32) -> Option<f64> {
         Some(
             self.wheel(WheelId::new(axle, Side::Left))?
                 + self.wheel(WheelId::new(axle, Side::Right))?,
@@ -56,7 +58,7 @@ impl StaticLoads<'_> {
 
     /// The mean static axle load of a bogie's axles \[N\] (FRA truck-side
     /// vertical: "20 percent of the static vertical axle load").
-    pub fn bogie(&self, bogie: &Bogie) -> Option<f64> {
+    pub(crate) fn bogie(&self, bogie: &Bogie) -> Option<f64> {
         let loads: Option<Vec<f64>> = bogie.axles.iter().map(|&a| self.axle(a)).collect();
         let loads = loads?;
         (!loads.is_empty()).then(|| loads.iter().sum::<f64>() / loads.len() as f64)

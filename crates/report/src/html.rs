@@ -3,7 +3,7 @@
 //! without it). No external resource of any kind.
 
 use crate::format::{esc, ms, num, secs};
-use crate::input::{ReportInput, SetDescription, VerdictRow, WheelData};
+use crate::input::{ReportInput, SetDescription, WheelData};
 use crate::tables::{settings_table, skipped_table, verdict_table};
 use crate::views::ChartInfo;
 use std::fmt::Write as _;

@@ -72,7 +72,11 @@ impl SignalInputs<'_> {
     }
 
     /// The subjects of `quantity` in the record, in order.
-    pub fn subjects(&self, quantity: Quantity, criterion: &str) -> Result<Vec<SignalSubject>> {
+    pub(crate) fn subjects(
+        &self,
+        quantity: Quantity,
+        criterion: &str,
+    ) -> Result<Vec<SignalSubject>> {
         use crate::sets::quantity::Scope;
         Ok(match quantity.scope() {
             Scope::Wheel => self
@@ -121,7 +125,7 @@ impl SignalInputs<'_> {
     }
 
     /// The signal of `quantity` for `subject`.
-    pub fn signal(
+    pub(crate) fn signal(
         &self,
         quantity: Quantity,
         subject: SignalSubject,

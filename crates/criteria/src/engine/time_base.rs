@@ -14,7 +14,7 @@ use crate::formulas::position::{
 use crate::record::{Position, Record};
 
 /// Checks that the time base \[s\] is finite and strictly increasing.
-pub fn validate_time(t: &[f64]) -> Result<()> {
+pub(crate) fn validate_time(t: &[f64]) -> Result<()> {
     let (finite, step) = lanes::finite_and_min_step(t);
     if finite && step > 0.0 {
         return Ok(());

@@ -6,12 +6,15 @@
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Comparison {
     #[serde(rename = "<=")]
+    /// `<=`: the value may reach the limit.
     AtMost,
     #[serde(rename = "<")]
+    /// `<`: the value must stay short of it.
     Below,
 }
 
 impl Comparison {
+    /// Whether `value` holds against `limit` (as a maximum).
     pub fn holds(self, value: f64, limit: f64) -> bool {
         match self {
             Comparison::AtMost => value <= limit,
@@ -19,6 +22,7 @@ impl Comparison {
         }
     }
 
+    /// `<=` or `<`.
     pub fn symbol(self) -> &'static str {
         match self {
             Comparison::AtMost => "<=",
@@ -33,7 +37,9 @@ impl Comparison {
 #[serde(rename_all = "snake_case")]
 pub enum LimitSense {
     #[default]
+    /// A maximum: the value must stay at or below it.
     Upper,
+    /// A minimum: the value must stay at or above it (`>=`, `>`).
     Lower,
 }
 

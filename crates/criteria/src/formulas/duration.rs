@@ -27,29 +27,36 @@ use crate::formulas::indices::{crossing_fraction, unloaded_in_interval};
 /// The highest loaded Y/Q inside a run.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct RunPeak {
+    /// The value: Y/Q, or a derived quantity's value furthest beyond its limit.
     pub yq: f64,
+    /// Where it occurs: time \[s\].
     pub t: f64,
+    /// Where it occurs: running distance \[m\], when known.
     pub s: Option<f64>,
 }
 
 /// One exceedance run (an event of `events.csv`).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Run {
-    /// Interpolated start and end \[s\].
+    /// Interpolated start \[s\].
     pub start_t: f64,
+    /// Interpolated end \[s\].
     pub end_t: f64,
-    /// Running distance at start and end \[m\], when the record has it.
+    /// Running distance at the start \[m\], when the record has it.
     pub start_s: Option<f64>,
+    /// Running distance at the end \[m\], when the record has it.
     pub end_s: Option<f64>,
     /// Highest loaded Y/Q in the run; `None` when it is unloaded throughout.
     pub peak: Option<RunPeak>,
     /// Time inside the run with the wheel unloaded \[s\] (interpolated).
     pub unloaded_s: f64,
-    /// The run touches the record's first / last sample.
+    /// The run starts at the record's first sample (it may be longer).
     pub censored_start: bool,
+    /// The run ends at the record's last sample (it may be longer).
     pub censored_end: bool,
-    /// First and last exceeding sample.
+    /// First exceeding sample (0-based).
     pub first_sample: usize,
+    /// Last exceeding sample.
     pub last_sample: usize,
 }
 
@@ -68,7 +75,9 @@ impl Run {
 /// All runs of one wheel over one limit.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct RunSummary {
+    /// The limit that defines the runs (in the quantity's unit).
     pub limit: f64,
+    /// Every run, in order.
     pub runs: Vec<Run>,
     /// Duration of the longest run \[s\]; 0 when there is none.
     pub t0_s: f64,

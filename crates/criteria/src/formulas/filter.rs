@@ -32,6 +32,7 @@ use crate::error::{CriteriaError, Result};
 /// layout of SciPy's `sos` arrays.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Sos {
+    /// The sections, each `[b0, b1, b2, 1, a1, a2]`, applied in order.
     pub sections: Vec<[f64; 6]>,
     /// The order of the filter the sections realise.
     pub order: usize,
@@ -39,7 +40,7 @@ pub struct Sos {
 
 /// The highest order accepted: beyond it the sections add nothing a
 /// derailment preset asks for and rounding starts to show.
-pub const MAX_ORDER: usize = 16;
+pub(crate) const MAX_ORDER: usize = 16;
 
 /// A digital Butterworth low-pass of `order` with cut-off `cutoff_hz` at
 /// sampling rate `fs_hz` (see the module docs for the formulas).
@@ -91,7 +92,7 @@ impl Sos {
     /// `sosfilt_zi`): for direct form II transposed, `y = G = sum b / sum a`,
     /// `z1 = b2 - a2 G`, `z0 = b1 - a1 G + z1`; each section's input level is
     /// the DC gain of the sections before it.
-    pub fn steady_state(&self) -> Vec<[f64; 2]> {
+    pub(crate) fn steady_state(&self) -> Vec<[f64; 2]> {
         let mut scale = 1.0;
         self.sections
             .iter()
@@ -207,7 +208,13 @@ fn section_pass<const L: usize>(
 pub enum FilterSpec {
     /// Zero-phase (forward-backward) Butterworth low-pass. The effective
     /// magnitude is `|H|^2` of an `order` filter, -6 dB at `cutoff_hz`.
-    Butterworth { order: usize, cutoff_hz: f64 },
+    Butterworth {
+        /// The order of the design (the zero-phase result has twice its
+        /// attenuation).
+        order: usize,
+        /// The cut-off \[Hz\].
+        cutoff_hz: f64,
+    },
 }
 
 impl FilterSpec {

@@ -30,6 +30,7 @@ impl Ratio {
         }
     }
 
+    /// Whether the wheel is unloaded at the sample.
     pub fn is_unloaded(self) -> bool {
         matches!(self, Ratio::Unloaded)
     }
@@ -99,7 +100,7 @@ impl UnloadedThreshold {
 }
 
 /// Q0 of a wheel, or the error that names what needed it.
-pub fn checked_q0(wheel: WheelId, q0: Option<f64>, needed_for: &str) -> Result<f64> {
+pub(crate) fn checked_q0(wheel: WheelId, q0: Option<f64>, needed_for: &str) -> Result<f64> {
     match q0 {
         Some(q0) if q0.is_finite() && q0 > 0.0 => Ok(q0),
         Some(q0) => Err(CriteriaError::Q0Invalid { wheel, q0 }),

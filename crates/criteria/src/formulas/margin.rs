@@ -27,9 +27,13 @@ use crate::formulas::indices::{IntervalPart, crossing_fraction};
 /// How one limit is applied to a quantity.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Threshold {
+    /// The limit, in the quantity's unit.
     pub limit: f64,
+    /// Whether it is a maximum or a minimum.
     pub sense: LimitSense,
+    /// Whether the quantity may reach it (`<=`, `>=`) or not (`<`, `>`).
     pub comparison: Comparison,
+    /// Whether the magnitude of a signed quantity is judged (the lateral sums of an axle).
     pub two_sided: bool,
 }
 

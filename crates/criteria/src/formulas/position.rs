@@ -68,7 +68,7 @@ fn non_finite(values: &[f64], channel: &'static str) -> CriteriaError {
 /// Also checks the time base (finite, increasing) and the speed (finite,
 /// `>= 0`) in the same pass: one read of both channels from memory, which is
 /// what this step costs on a long record.
-pub fn distance_from_speed(t: &[f64], v: &[f64]) -> Result<Vec<f64>> {
+pub(crate) fn distance_from_speed(t: &[f64], v: &[f64]) -> Result<Vec<f64>> {
     length_matches(v, t.len(), "speed")?;
     let Some(&v0) = v.first() else {
         return Ok(Vec::new());
@@ -135,7 +135,7 @@ const UNIFORM_TOLERANCE: f64 = 0.01;
 
 /// Sampling rate \[Hz\] of a uniformly sampled time base; an error naming the
 /// first interval that departs from the mean by more than 1 %.
-pub fn sampling_rate(t: &[f64]) -> Result<f64> {
+pub(crate) fn sampling_rate(t: &[f64]) -> Result<f64> {
     if t.len() < 2 {
         return Err(CriteriaError::InvalidConfig(
             "a sampling rate needs at least two samples".into(),

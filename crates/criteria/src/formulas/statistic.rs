@@ -29,12 +29,15 @@ use serde::de::Error as _;
 pub enum PercentileMethod {
     #[default]
     #[serde(rename = "hyndman-fan-7", alias = "linear")]
+    /// Hyndman & Fan definition 7 (linear between order statistics).
     HyndmanFan7,
     #[serde(rename = "nearest-rank")]
+    /// The value of rank `ceil(p n / 100)`.
     NearestRank,
 }
 
 impl PercentileMethod {
+    /// The name used in criteria sets and outputs.
     pub fn name(self) -> &'static str {
         match self {
             PercentileMethod::HyndmanFan7 => "hyndman-fan-7",
@@ -59,7 +62,12 @@ pub enum Statistic {
     /// an even count).
     Median,
     /// The `p` % value by `method`.
-    Percentile { p: f64, method: PercentileMethod },
+    Percentile {
+        /// The percentage, 0 to 100.
+        p: f64,
+        /// How the value between order statistics is taken.
+        method: PercentileMethod,
+    },
 }
 
 impl Statistic {
@@ -74,7 +82,7 @@ impl Statistic {
     }
 
     /// Whether the statistic needs all values (not a running extreme).
-    pub fn is_order_statistic(&self) -> bool {
+    pub(crate) fn is_order_statistic(&self) -> bool {
         matches!(self, Statistic::Median | Statistic::Percentile { .. })
     }
 
@@ -161,6 +169,7 @@ pub enum ZoneStatistic {
 }
 
 impl ZoneStatistic {
+    /// A short label for outputs.
     pub fn label(&self) -> String {
         match self {
             ZoneStatistic::MaxOfSections => "maximum of sections".into(),

@@ -31,20 +31,25 @@ pub enum StaticLoadSource {
     /// The wheels' given static loads (`q0` in the channel map).
     Given,
     /// The mean wheel loads over the samples with `from_s <= t <= to_s`.
-    Stretch { from_s: f64, to_s: f64 },
+    Stretch {
+        /// Start of the stretch \[s\].
+        from_s: f64,
+        /// End of the stretch \[s\].
+        to_s: f64,
+    },
     /// The mean wheel loads over the longest stationary stretch.
     Stationary,
 }
 
 /// Below this speed the vehicle counts as standing \[m/s\]. Implementation
 /// choice (derail design decision 6), not a value from a standard.
-pub const STATIONARY_SPEED: f64 = 0.1;
+pub(crate) const STATIONARY_SPEED: f64 = 0.1;
 /// Shortest standstill used for static loads \[s\] (same origin).
-pub const STATIONARY_MIN_DURATION: f64 = 1.0;
+pub(crate) const STATIONARY_MIN_DURATION: f64 = 1.0;
 
 /// The longest stretch of samples `(first, last)` with speed below
 /// [`STATIONARY_SPEED`] lasting at least [`STATIONARY_MIN_DURATION`].
-pub fn stationary_stretch(t: &[f64], speed: &[f64]) -> Option<(usize, usize)> {
+pub(crate) fn stationary_stretch(t: &[f64], speed: &[f64]) -> Option<(usize, usize)> {
     let mut best: Option<(usize, usize)> = None;
     let mut i = 0;
     while i < speed.len() {
@@ -67,7 +72,7 @@ pub fn stationary_stretch(t: &[f64], speed: &[f64]) -> Option<(usize, usize)> {
 }
 
 /// Samples `(first, last)` with `from_s <= t <= to_s`, if any.
-pub fn stretch_samples(t: &[f64], from_s: f64, to_s: f64) -> Option<(usize, usize)> {
+pub(crate) fn stretch_samples(t: &[f64], from_s: f64, to_s: f64) -> Option<(usize, usize)> {
     let first = t.partition_point(|&x| x < from_s);
     let end = t.partition_point(|&x| x <= to_s);
     (first < end).then(|| (first, end - 1))
@@ -75,7 +80,7 @@ pub fn stretch_samples(t: &[f64], from_s: f64, to_s: f64) -> Option<(usize, usiz
 
 /// Time-weighted mean (trapezoid rule) of `q` over samples `first..=last`;
 /// the sample itself when the stretch is a single sample.
-pub fn mean_over(t: &[f64], q: &[f64], first: usize, last: usize) -> f64 {
+pub(crate) fn mean_over(t: &[f64], q: &[f64], first: usize, last: usize) -> f64 {
     if first == last {
         return q[first];
     }

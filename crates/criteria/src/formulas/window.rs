@@ -44,6 +44,7 @@ pub enum Domain {
 }
 
 impl Domain {
+    /// `time` or `distance`.
     pub fn name(self) -> &'static str {
         match self {
             Domain::Time => "time",
@@ -51,6 +52,7 @@ impl Domain {
         }
     }
 
+    /// `s` or `m`.
     pub fn unit(self) -> &'static str {
         match self {
             Domain::Time => "s",
@@ -78,12 +80,14 @@ pub enum Reducer {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WindowSpec {
+    /// Along time or running distance.
     pub domain: Domain,
     /// Window length \[m or s\].
     pub length: f64,
     /// Advance between consecutive windows \[m or s\].
     pub step: f64,
     #[serde(default)]
+    /// How a window's samples become its value (mean or rms).
     pub reducer: Reducer,
 }
 
@@ -97,7 +101,7 @@ impl WindowSpec {
     };
 
     /// A reason why the spec is unusable, if any.
-    pub fn problem(&self) -> Option<String> {
+    pub(crate) fn problem(&self) -> Option<String> {
         if !(self.length.is_finite() && self.length > 0.0) {
             Some(format!("window length {} must be positive", self.length))
         } else if !(self.step.is_finite() && self.step > 0.0) {
@@ -114,9 +118,17 @@ impl WindowSpec {
 pub enum WindowValue {
     /// At least half the window is loaded. `loaded_fraction < 1` marks a
     /// partial window whose mean is renormalised over the loaded length.
-    Defined { mean: f64, loaded_fraction: f64 },
+    Defined {
+        /// The mean (or rms) over the loaded length, in the quantity's unit.
+        mean: f64,
+        /// The loaded part of the window's length, 0.5 to 1.
+        loaded_fraction: f64,
+    },
     /// Less than half the window is loaded: no meaningful mean.
-    Undefined { loaded_fraction: f64 },
+    Undefined {
+        /// The loaded part of the window's length, below 0.5.
+        loaded_fraction: f64,
+    },
 }
 
 /// One window of a sliding-mean series.
@@ -126,21 +138,27 @@ pub struct WindowMean {
     pub start: f64,
     /// Window centre \[m or s\], where the value is reported.
     pub centre: f64,
+    /// The window's value.
     pub value: WindowValue,
 }
 
 /// The highest defined window mean and where its window lies.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct WindowPeak {
+    /// The mean (or rms), in the quantity's unit.
     pub mean: f64,
+    /// Window start \[m or s\].
     pub start: f64,
+    /// Window centre \[m or s\].
     pub centre: f64,
+    /// Window end \[m or s\].
     pub end: f64,
 }
 
 /// What a sliding mean over a whole record amounts to.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct WindowSummary {
+    /// The window.
     pub spec: WindowSpec,
     /// Number of windows that fit in the record.
     pub windows: usize,

@@ -34,15 +34,21 @@ use crate::sets::zones::ZoneDef;
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CriteriaSet {
+    /// The set's name (`rtri-dynamic`), as `--criteria` takes it.
     pub name: String,
     #[serde(default)]
+    /// A title for outputs.
     pub title: Option<String>,
     #[serde(default)]
+    /// The standard or paper it follows.
     pub standard: Option<String>,
     #[serde(default)]
+    /// The edition of that source.
     pub edition: Option<String>,
     #[serde(default)]
+    /// The clauses it implements.
     pub clause: Option<String>,
+    /// How sure its values are (`docs/presets-sources.md` §0).
     pub confidence: Confidence,
     /// The lettering of the standard (Y/Q, Q/P or L/V) for outputs.
     #[serde(default)]
@@ -54,6 +60,7 @@ pub struct CriteriaSet {
     #[serde(default, rename = "zone", skip_serializing_if = "Vec::is_empty")]
     pub zones: Vec<ZoneDef>,
     #[serde(rename = "criterion")]
+    /// Its criteria (`[[criterion]]`).
     pub criteria: Vec<Criterion>,
 }
 
@@ -121,30 +128,9 @@ impl CriteriaSet {
         Ok(set)
     }
 
-    /// The set as TOML (the written form of every value, defaults included).
-    pub fn to_toml(&self) -> String {
-        toml::to_string(self).unwrap_or_else(|e| format!("# cannot write the set: {e}\n"))
-    }
-
     /// The zone of this set named `name`.
     pub fn zone(&self, name: &str) -> Option<&ZoneDef> {
         self.zones.iter().find(|z| z.name == name)
-    }
-
-    /// The weakest confidence among the set and its criteria.
-    pub fn weakest_confidence(&self) -> Confidence {
-        let rank = |c: Confidence| match c {
-            Confidence::C | Confidence::B => 0,
-            Confidence::S => 1,
-            Confidence::I => 2,
-            Confidence::U => 3,
-        };
-        self.criteria
-            .iter()
-            .map(|c| c.confidence_in(self))
-            .chain([self.confidence])
-            .max_by_key(|c| rank(*c))
-            .unwrap_or(self.confidence)
     }
 
     /// Checks what serde cannot: unique ids, usable limits, windows and

@@ -48,6 +48,7 @@ impl Confidence {
         matches!(self, Confidence::C | Confidence::B)
     }
 
+    /// What the tag means, in words.
     pub fn meaning(self) -> &'static str {
         match self {
             Confidence::C => "confirmed in the source cited",
@@ -68,9 +69,11 @@ pub enum DurationRule {
     /// (paper section 4.2.2: safe while `t0 <= 15 ms`).
     LongestRun {
         #[serde(default = "time_domain")]
+        /// Runs measured in time (the default) or in distance.
         domain: Domain,
         /// \[s\] in time, \[m\] in distance.
         max: f64,
+        /// How the longest run is compared with `max`.
         comparison: Comparison,
     },
     /// The limit counts as exceeded only where the quantity stays beyond it
@@ -80,10 +83,16 @@ pub enum DurationRule {
     /// (a)) is `domain = "distance", length = 1.524`; AAR's 50 ms is
     /// `domain = "time", length = 0.05`. A run is continuous exceedance, not
     /// a moving average (`docs/presets-sources.md` §3.1).
-    MinRunLength { domain: Domain, length: f64 },
+    MinRunLength {
+        /// Runs measured in time or in distance.
+        domain: Domain,
+        /// The shortest run that fails \[s or m\].
+        length: f64,
+    },
 }
 
 impl DurationRule {
+    /// Whether runs are measured in time or distance.
     pub fn domain(&self) -> Domain {
         match *self {
             DurationRule::LongestRun { domain, .. } | DurationRule::MinRunLength { domain, .. } => {
@@ -133,17 +142,25 @@ pub enum UnloadedPolicy {
 pub struct Criterion {
     /// Unique within its set (e.g. `yq_t0`).
     pub id: String,
+    /// What it checks, in words.
     pub description: Option<String>,
+    /// What it measures.
     pub quantity: Quantity,
+    /// A low-pass on Y and Q before the quantity, if any.
     pub filter: Option<FilterSpec>,
+    /// A sliding window over the quantity, if any.
     pub window: Option<WindowSpec>,
     /// Over the record, or with `zones` over each test section.
     pub statistic: Statistic,
+    /// Its limit as written.
     pub limit: LimitRule,
+    /// How the value is compared with the limit.
     pub comparison: Comparison,
     /// Whether `limit` is a maximum or a minimum (`comparison = ">"`).
     pub sense: LimitSense,
+    /// A rule on the runs beyond the limit, if any.
     pub duration: Option<DurationRule>,
+    /// What unloaded samples mean for its verdict.
     pub on_unloaded: UnloadedPolicy,
     /// When true, missing inputs skip the criterion (reported as skipped)
     /// instead of being an error.
@@ -163,7 +180,7 @@ pub struct Criterion {
 
 impl Criterion {
     /// The zones it is judged in: its `zones`, or those of a by-zone limit.
-    pub fn zone_names(&self) -> Vec<&str> {
+    pub(crate) fn zone_names(&self) -> Vec<&str> {
         if let LimitRule::ByZone(table) = &self.limit
             && self.zones.is_empty()
         {
@@ -174,7 +191,7 @@ impl Criterion {
 
     /// Whether it is judged on the values of its windows (zones, order
     /// statistics, minima) rather than on a running maximum.
-    pub fn needs_window_values(&self) -> bool {
+    pub(crate) fn needs_window_values(&self) -> bool {
         self.window.is_some()
             && (!self.zone_names().is_empty()
                 || self.statistic != Statistic::Max

@@ -17,6 +17,7 @@ use crate::record::WheelChannels;
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum LimitRule {
+    /// The same limit for every subject (in the quantity's unit).
     Constant(f64),
     /// A step table by the wheel's flange angle: the value of the last step
     /// whose `from_deg` the angle reaches. Below the first step there is no
@@ -25,15 +26,19 @@ pub enum LimitRule {
     /// Nadal's formula, paper eq. (1), at the wheel's flange angle unless
     /// `flange_angle_deg` is given.
     Nadal {
+        /// Friction coefficient at the flange contact.
         mu: f64,
         #[serde(default)]
+        /// Flange angle \[deg\]; `None`: the wheel's.
         flange_angle_deg: Option<f64>,
     },
     /// Weinstock's axle sum, paper eq. (3), at the smaller flange angle of the
     /// axle's two wheels (the lower limit) unless `flange_angle_deg` is given.
     Weinstock {
+        /// Friction coefficient of the flanging wheel.
         mu: f64,
         #[serde(default)]
+        /// Flange angle \[deg\]; `None`: the smaller of the axle's two.
         flange_angle_deg: Option<f64>,
     },
     /// The wheel load reduction limit of paper eq. (2).
@@ -45,8 +50,10 @@ pub enum LimitRule {
     /// `docs/presets-sources.md` §2.2, [U]); base 15 kN is the
     /// GB/T 5599 wheelset lateral force limit (§4.2, [S]).
     Prudhomme {
+        /// The factor alpha (1.0 passenger, 0.85 freight).
         alpha: f64,
         #[serde(default = "prudhomme_base_kn")]
+        /// The constant term \[kN\] (10 Prud'homme, 15 GB/T 5599).
         base_kn: f64,
     },
     /// The JNR duration-dependent limit (§5.1): `limit` for events lasting
@@ -55,7 +62,9 @@ pub enum LimitRule {
     /// Each run above `limit` is judged by its peak against the curve at
     /// its duration.
     InverseTime {
+        /// The limit for runs at least `below_s` long.
         limit: f64,
+        /// The duration \[s\] below which the limit rises as `1 / t`.
         below_s: f64,
     },
     /// A constant per test zone of the set (radius- or speed-dependent
@@ -71,7 +80,9 @@ fn prudhomme_base_kn() -> f64 {
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ZoneLimit {
+    /// The zone's name.
     pub zone: String,
+    /// The limit in that zone.
     pub value: f64,
 }
 
@@ -93,7 +104,9 @@ pub(crate) struct LimitAt<'a> {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FlangeStep {
+    /// The step applies from this flange angle on \[deg\].
     pub from_deg: f64,
+    /// The limit from that angle on.
     pub value: f64,
 }
 
@@ -103,9 +116,11 @@ pub struct FlangeStep {
 pub struct WheelLoadReductionLimit {
     /// Flange angle of the climbing wheel \[deg\].
     pub flange_angle_deg: f64,
+    /// Friction coefficient at the flange contact.
     pub mu_flange: f64,
     /// Tread slope of the other wheel, `tan a_R` (1/20 = 0.05 for a 1/20 cone).
     pub tread_slope: f64,
+    /// Friction coefficient at the other wheel's tread.
     pub mu_tread: f64,
     /// Fy / W, lateral force at the axle centre over the axle load.
     #[serde(default)]
@@ -113,6 +128,7 @@ pub struct WheelLoadReductionLimit {
 }
 
 impl WheelLoadReductionLimit {
+    /// The case in SI units (radians).
     pub fn case(&self) -> FlangeClimbCase {
         FlangeClimbCase {
             flange_angle: self.flange_angle_deg.to_radians(),
@@ -125,24 +141,8 @@ impl WheelLoadReductionLimit {
 }
 
 impl LimitRule {
-    /// Whether the rule needs the wheels' flange angles.
-    pub fn needs_flange_angle(&self) -> bool {
-        matches!(
-            self,
-            LimitRule::ByFlangeAngle(_)
-                | LimitRule::Nadal {
-                    flange_angle_deg: None,
-                    ..
-                }
-                | LimitRule::Weinstock {
-                    flange_angle_deg: None,
-                    ..
-                }
-        )
-    }
-
     /// A reason why the rule is unusable, if any (checked when a set loads).
-    pub fn problem(&self) -> Option<String> {
+    pub(crate) fn problem(&self) -> Option<String> {
         let bad = |v: f64| !v.is_finite();
         match self {
             LimitRule::Constant(v) if bad(*v) => Some(format!("limit {v} is not finite")),
@@ -241,7 +241,7 @@ impl LimitRule {
 
     /// The limit for one wheel. `yq_override` (a limit the user gave
     /// explicitly) replaces a flange-angle table.
-    pub fn for_wheel(
+    pub(crate) fn for_wheel(
         &self,
         wheel: &WheelChannels,
         yq_override: Option<f64>,
@@ -283,7 +283,7 @@ impl LimitRule {
     }
 
     /// The limit for an axle quantity (axle sum, K) from the axle's wheels.
-    pub fn for_axle(&self, wheels: &[&WheelChannels], criterion: &str) -> Result<f64> {
+    pub(crate) fn for_axle(&self, wheels: &[&WheelChannels], criterion: &str) -> Result<f64> {
         match self {
             LimitRule::Weinstock {
                 mu,

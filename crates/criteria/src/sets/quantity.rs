@@ -68,8 +68,10 @@ pub enum Quantity {
 
 /// What a quantity is computed for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Scope {
+pub(crate) enum Scope {
+    /// One wheel.
     Wheel,
+    /// One axle.
     Axle,
     /// One side of one bogie.
     TruckSide,
@@ -92,11 +94,12 @@ impl Quantity {
     }
 
     /// Whether the quantity belongs to an axle rather than a wheel.
-    pub fn is_axle(self) -> bool {
+    pub(crate) fn is_axle(self) -> bool {
         self.scope() == Scope::Axle
     }
 
-    pub fn scope(self) -> Scope {
+    /// What the quantity is computed for.
+    pub(crate) fn scope(self) -> Scope {
         match self {
             Quantity::Yq | Quantity::DqQ0 | Quantity::WheelVerticalLoadRatio => Scope::Wheel,
             Quantity::AxleSumYq
@@ -116,7 +119,7 @@ impl Quantity {
     /// Whether the quantity is one of the paper's, computed by the fused
     /// Y/Q pass (`kernel.rs`); the others are derived channels
     /// (`signal_pass.rs`).
-    pub fn is_paper_index(self) -> bool {
+    pub(crate) fn is_paper_index(self) -> bool {
         matches!(
             self,
             Quantity::Yq | Quantity::DqQ0 | Quantity::AxleSumYq | Quantity::KRatio

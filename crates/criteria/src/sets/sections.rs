@@ -30,17 +30,24 @@ use crate::sets::zones::{Condition, Variable, ZoneDef};
 /// distance, with its curve radius (`None` on tangent track).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct TrackSection {
+    /// Start \[m\] of running distance.
     pub start_m: f64,
+    /// End \[m\].
     pub end_m: f64,
+    /// Curve radius \[m\]; `None` on tangent track.
     pub radius_m: Option<f64>,
 }
 
 /// One test section: its zone and where it lies, in distance and time.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Section {
+    /// Start in running distance \[m\].
     pub start_s: f64,
+    /// End in running distance \[m\].
     pub end_s: f64,
+    /// Start in time \[s\].
     pub start_t: f64,
+    /// End in time \[s\].
     pub end_t: f64,
 }
 
@@ -58,8 +65,11 @@ impl Section {
 /// The sections of one zone over a record.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ZoneSections {
+    /// The zone's name.
     pub zone: String,
+    /// Its condition as written.
     pub condition: String,
+    /// Its sections in the record, in order.
     pub sections: Vec<Section>,
     /// Length \[m\] of the stretches in the zone too short to form a section.
     pub not_evaluated_m: f64,

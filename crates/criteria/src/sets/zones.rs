@@ -22,7 +22,7 @@ use std::fmt;
 
 /// The quantity a clause bounds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variable {
+pub(crate) enum Variable {
     /// Curve radius \[m\], `inf` on tangent track.
     Radius,
     /// Forward speed \[m/s\].
@@ -31,21 +31,21 @@ pub enum Variable {
 
 /// One side of a bound: the value (SI) and whether it is included.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Edge {
-    pub value: f64,
-    pub inclusive: bool,
+pub(crate) struct Edge {
+    pub(crate) value: f64,
+    pub(crate) inclusive: bool,
 }
 
 /// `lower (<|<=) variable (<|<=) upper`, either side optional.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Clause {
-    pub variable: Variable,
-    pub lower: Option<Edge>,
-    pub upper: Option<Edge>,
+pub(crate) struct Clause {
+    pub(crate) variable: Variable,
+    pub(crate) lower: Option<Edge>,
+    pub(crate) upper: Option<Edge>,
 }
 
 impl Clause {
-    pub fn holds(&self, x: f64) -> bool {
+    pub(crate) fn holds(&self, x: f64) -> bool {
         let above = self
             .lower
             .is_none_or(|b| x > b.value || (b.inclusive && x == b.value));
@@ -74,8 +74,9 @@ impl Clause {
 /// how it is written back and shown.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Condition {
+    /// The condition as written (`"400 m <= R < 600 m"`).
     pub text: String,
-    pub clauses: Vec<Clause>,
+    pub(crate) clauses: Vec<Clause>,
 }
 
 impl Condition {
@@ -88,7 +89,8 @@ impl Condition {
         })
     }
 
-    pub fn uses(&self, variable: Variable) -> bool {
+    /// Whether a clause bounds `variable`.
+    pub(crate) fn uses(&self, variable: Variable) -> bool {
         self.clauses.iter().any(|c| c.variable == variable)
     }
 
@@ -236,9 +238,12 @@ fn parse_clause(clause: &str) -> Result<Clause, String> {
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ZoneDef {
+    /// The zone's name, referred to by criteria (`zones = ["2"]`).
     pub name: String,
     #[serde(default)]
+    /// What the zone is, in words.
     pub description: Option<String>,
+    /// Where a record lies in it.
     pub condition: Condition,
     /// Length of a test section \[m\]: each stretch of the record inside the
     /// zone is cut into `max(1, round(length / section_length))` sections
@@ -272,7 +277,7 @@ impl ZoneDef {
     }
 
     /// The shortest stretch that forms a section \[m\].
-    pub fn min_length(&self) -> f64 {
+    pub(crate) fn min_length(&self) -> f64 {
         self.min_section_length
             .unwrap_or_else(|| self.section_length.map_or(0.0, |l| 0.5 * l))
     }

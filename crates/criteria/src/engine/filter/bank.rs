@@ -37,7 +37,7 @@ pub(crate) type Coef = [f64; 5];
 impl Sos {
     /// [`Sos::filtfilt`] of every channel (all of the same length), groups of
     /// eight channels in parallel; bit-identical to filtering each alone.
-    pub fn filtfilt_many(&self, channels: &[&[f64]]) -> Result<Vec<Vec<f64>>> {
+    pub(crate) fn filtfilt_many(&self, channels: &[&[f64]]) -> Result<Vec<Vec<f64>>> {
         let n = channels.first().map_or(0, |c| c.len());
         let mut out: Vec<Vec<f64>> = channels.iter().map(|_| vec![0.0; n]).collect();
         self.filtfilt_many_into(channels, &mut out)?;
@@ -47,7 +47,11 @@ impl Sos {
     /// [`Sos::filtfilt_many`] into caller-owned buffers, one per channel and
     /// of its length (reused between filter settings, so that fresh memory
     /// is faulted in once per evaluation).
-    pub fn filtfilt_many_into(&self, channels: &[&[f64]], out: &mut [Vec<f64>]) -> Result<()> {
+    pub(crate) fn filtfilt_many_into(
+        &self,
+        channels: &[&[f64]],
+        out: &mut [Vec<f64>],
+    ) -> Result<()> {
         let Some(first) = channels.first() else {
             return Ok(());
         };

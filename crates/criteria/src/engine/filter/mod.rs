@@ -5,6 +5,6 @@
 //! (`stream.rs`), and its recursions for AVX-512 (`avx512.rs`).
 
 #[cfg(target_arch = "x86_64")]
-pub mod avx512;
-pub mod bank;
-pub mod stream;
+pub(crate) mod avx512;
+pub(crate) mod bank;
+pub(crate) mod stream;
