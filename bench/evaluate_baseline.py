@@ -102,7 +102,7 @@ def unloaded_time(t, h):
 
 def sliding_mean_max(s, yq, loaded):
     """Max of the 2 m / 0.5 m distance-weighted sliding mean (definition in
-    crates/criteria/src/window.rs) and the number of windows."""
+    crates/criteria/src/formulas/window.rs) and the number of windows."""
     ds = np.diff(s)
     both = loaded[:-1] & loaded[1:]
     f = np.where(loaded, yq, 0.0)

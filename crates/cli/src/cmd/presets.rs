@@ -119,7 +119,7 @@ fn show(name: &str, toml_only: bool) -> Result<String> {
         s.push_str(&criterion(&set, c));
     }
     let origin = if CriteriaSet::builtin_source(name).is_ok() {
-        format!("crates/criteria/src/presets/{name}.toml, built in")
+        format!("crates/criteria/src/sets/presets/{name}.toml, built in")
     } else {
         name.to_string()
     };

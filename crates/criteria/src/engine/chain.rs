@@ -8,7 +8,7 @@
 //! derived channel of any chain combines (the two axles of a bogie for a
 //! truck-side L/V) stay in one task. A task sweeps the record in stretches
 //! through every chain: with a filter, each stretch of its wheels' Y and Q
-//! is filtered (`filter_stream.rs`) and handed, while in cache, to its
+//! is filtered (`filter/stream.rs`) and handed, while in cache, to its
 //! axles' fused pass and to its derived channels, block by block; without
 //! one, the record's own channels are cut into stretches alike. So a
 //! filtered chain never holds channel-length buffers, and each raw sample

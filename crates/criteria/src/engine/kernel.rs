@@ -4,7 +4,7 @@
 //! Why blocks: on a long record the pass is bound by memory bandwidth, so
 //! each block of the wheels' samples (and of the shared distance) is read
 //! from memory once; the vectorisable work (ratios, maxima, counts) runs over
-//! the block in lanes (`lanes.rs`), and the sequential work (runs, windows)
+//! the block in lanes (`lanes/`), and the sequential work (runs, windows)
 //! then reads the block's ratios from cache. A run tracker skips a block outright when it is not in a run and
 //! nothing in the block can exceed its limit. Nothing is allocated per sample;
 //! the derived series are materialised only when asked for.

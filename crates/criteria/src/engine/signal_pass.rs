@@ -1,6 +1,6 @@
 //! The pass over a chain's derived channels (`signals.rs`): each signal's
 //! values block by block, with their extremes, their runs beyond each limit
-//! (`margin_runs.rs`) and their sliding windows, kept whole for the section
+//! (`margin_tracker.rs`) and their sliding windows, kept whole for the section
 //! statistics.
 //!
 //! As in `kernel.rs`, the signals of one task advance block by block in

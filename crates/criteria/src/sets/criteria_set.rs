@@ -110,7 +110,7 @@ impl CriteriaSet {
 
     /// A set from TOML text; `origin` (a file name) names it in errors until
     /// its `name` is known. `extends = "NAME"` starts from a built-in set
-    /// (`set_toml.rs`).
+    /// (`extends.rs`).
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self> {
         let toml_err = |e: toml::de::Error| CriteriaError::Toml {
             set: origin.to_string(),

@@ -1,4 +1,4 @@
-//! The streamed filter's two recursions (`filter_stream.rs`) for AVX-512,
+//! The streamed filter's two recursions (`stream.rs`) for AVX-512,
 //! with the 8 x 8 transposes between channel-major and sample-major layout
 //! done in registers, inside the recursion loop.
 //!

@@ -262,7 +262,7 @@ fn backward<const S: usize>(
 }
 
 /// Forward as far as the stretch needs, then backward over it; `AVX512`
-/// takes the recursions of `filter_avx512.rs` (same numbers, transposes in
+/// takes the recursions of `avx512.rs` (same numbers, transposes in
 /// registers) and is true only in [`stretch_avx512`].
 #[inline(always)]
 fn stretch_body<const S: usize, const AVX512: bool>(f: &mut StreamFilter, a: usize, b: usize) {
@@ -404,7 +404,7 @@ mod tests {
         }
     }
 
-    /// The AVX-512 recursions (`filter_avx512.rs`) give the portable path's
+    /// The AVX-512 recursions (`avx512.rs`) give the portable path's
     /// numbers bit for bit, over stretches that are not whole 8-sample
     /// groups and records that end inside one.
     #[test]
