@@ -6,11 +6,11 @@
 //! m, km/h against m/s). Each is printed on stderr and listed in
 //! summary.json's `warnings`; the evaluation itself is unchanged.
 
-use crate::cmd::evaluate::EvaluateArgs;
 use crate::numbers::readable;
 use derail_criteria::Position;
 use derail_io::LoadedRecord;
 use derail_io::names::looks_like_force_channel;
+use std::path::Path;
 
 /// Q0 and the mean wheel load further apart than this factor are warned
 /// about: a wheel's mean load stays within a factor 2-3 of Q0 even under
@@ -20,17 +20,18 @@ const LOAD_FACTOR: f64 = 30.0;
 /// speed above it means the time or distance has the wrong unit.
 const MAX_SPEED_M_S: f64 = 170.0;
 
-/// Every warning about `loaded`, in a fixed order.
-pub fn record_warnings(args: &EvaluateArgs, loaded: &LoadedRecord) -> Vec<String> {
-    let mut out = unused_force_columns(args, loaded);
+/// Every warning about `loaded`, read from the file `record`, in a fixed
+/// order.
+pub fn record_warnings(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
+    let mut out = unused_force_columns(record, loaded);
     out.extend(load_factor(loaded));
     out.extend(speed(loaded));
     out
 }
 
-fn unused_force_columns(args: &EvaluateArgs, loaded: &LoadedRecord) -> Vec<String> {
-    let file = args.record.display();
-    let Ok(columns) = derail_io::table_reader::table_columns(&args.record) else {
+fn unused_force_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
+    let file = record.display();
+    let Ok(columns) = derail_io::table_reader::table_columns(record) else {
         return Vec::new();
     };
     let used = |c: &str| loaded.provenance.channels.iter().any(|r| r.column == c);

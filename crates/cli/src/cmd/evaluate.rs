@@ -301,7 +301,7 @@ pub fn run_in(
         loaded.provenance.file = shown.to_path_buf();
     }
     let read_s = started.elapsed().as_secs_f64();
-    let warnings = crate::plausibility::record_warnings(args, &loaded);
+    let warnings = crate::plausibility::record_warnings(&args.record, &loaded);
     for w in &warnings {
         eprintln!("warning: {w}");
     }
