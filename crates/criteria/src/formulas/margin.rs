@@ -56,6 +56,9 @@ impl Threshold {
     }
 
     /// Whether `v` is worse than `w` (further beyond the limit).
+    // Per sample of an open run, in the trackers' scan loops of another
+    // module: inlined there as it was when the tracker held it.
+    #[inline]
     pub(crate) fn worse(&self, v: f64, w: f64) -> bool {
         match (self.sense, self.two_sided) {
             (LimitSense::Upper, false) => v > w,

@@ -197,6 +197,7 @@ pub(crate) fn window_count(spec: &WindowSpec, span: f64) -> Result<usize> {
 /// cover `loaded` of it and hold the integral `area` of the values: their
 /// mean over the loaded length when at least half the window is loaded.
 /// Also whether the window is partial (lost any length to unloaded samples).
+#[inline]
 pub(crate) fn window_value(area: f64, loaded: f64, length: f64) -> (WindowValue, bool) {
     let fraction = (loaded / length).min(1.0);
     let value = if fraction < 0.5 - FULL_TOLERANCE {
