@@ -49,9 +49,9 @@ enum Command {
     /// Quasi-static wheel-climb limit (paper Figs. 2 and 3)
     ClimbLimit(cmd::climb_limit::ClimbLimitArgs),
     /// Simulate one dynamic wheelset scenario (paper Figs. 10, 11, 13)
-    Simulate(cmd::simulate::SimulateArgs),
+    Simulate(cmd::scenario_cli::SimulateArgs),
     /// Run a scenario's parameter sweep in parallel
-    Sweep(cmd::sweep::SweepArgs),
+    Sweep(cmd::scenario_cli::SweepArgs),
     /// Self-contained HTML report (and SVG/PNG charts) of a results directory
     Report(cmd::report::ReportArgs),
 }

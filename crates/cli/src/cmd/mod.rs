@@ -7,6 +7,7 @@ pub mod evaluate;
 pub mod limits;
 pub mod presets;
 pub mod report;
+pub mod scenario_cli;
 pub mod simulate;
 pub mod sweep;
 pub mod synth;

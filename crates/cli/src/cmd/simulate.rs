@@ -13,39 +13,19 @@
 //! the usual pass/fail code), 2 on bad input or a failed run.
 
 use super::Outcome;
+use super::scenario_cli::{SimulateArgs, parse_settings};
 use crate::numbers::readable;
 use crate::output::result_dir::Staged;
 use crate::progress;
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use derail_criteria::Evaluation;
 use derail_io::{WriteOptions, write_record};
 use derail_sim::dynamic::{DynamicModel, RunSummary, RunWork, Trace};
 use derail_sim::scenario::Scenario;
 use derail_sim::scenario::vehicle::is_vehicle;
 use serde_json::{Value, json};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
-
-#[derive(clap::Args)]
-pub struct SimulateArgs {
-    /// Scenario file (TOML), e.g. scenarios/fig10b.toml
-    #[arg(value_name = "SCENARIO.toml")]
-    pub(crate) scenario: PathBuf,
-    /// Output directory (created if needed): record.parquet, summary.json.
-    /// Written whole or not at all; an earlier derail result there is
-    /// replaced, any other non-empty directory refused. A run is refused
-    /// past 1e8 steps or 2e7 recorded samples, or when it would not fit in
-    /// the memory available (docs/limits.md)
-    #[arg(long, value_name = "DIR")]
-    pub(crate) out: PathBuf,
-    /// Draw Q, Y, Y/Q, dQ/Q0, Z and Mx against time (paper Fig. 10) to
-    /// DIR/chart.svg
-    #[arg(long)]
-    pub(crate) plot: bool,
-    /// Override a scenario key, e.g. --set running.speed_kmh=300 (repeatable)
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub(crate) set: Vec<String>,
-}
 
 pub fn run(args: SimulateArgs) -> Result<Outcome> {
     let text = std::fs::read_to_string(&args.scenario)
@@ -160,16 +140,6 @@ pub(crate) fn load_scenario(path: &Path, set: &[String]) -> Result<Scenario> {
         return Ok(scenario);
     }
     Ok(scenario.with_settings(&settings)?)
-}
-
-/// `--set KEY=VALUE` arguments as pairs.
-pub(crate) fn parse_settings(set: &[String]) -> Result<Vec<(String, String)>> {
-    set.iter()
-        .map(|s| match s.split_once('=') {
-            Some((k, v)) if !k.trim().is_empty() => Ok((k.trim().to_string(), v.to_string())),
-            _ => bail!("--set {s:?}: expected KEY=VALUE, e.g. running.speed_kmh=300"),
-        })
-        .collect()
 }
 
 fn summary_json(

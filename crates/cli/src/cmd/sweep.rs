@@ -16,42 +16,19 @@
 //! and listed in sweep.json), 2 on bad input or when every case failed.
 
 use super::Outcome;
+use super::scenario_cli::{SweepArgs, failures, print_done, worker_pool, write_tables};
 use super::simulate::load_scenario;
 use crate::output::result_dir::Staged;
 use crate::progress;
 use anyhow::{Context, Result, bail};
-use derail_io::write_table;
 use derail_report::sim_plot::{Fig11Point, Fig13Point, write_fig11_plot, write_fig13_plot};
 use derail_sim::dynamic::DynamicModel;
 use derail_sim::scenario::vehicle::is_vehicle;
 use derail_sim::scenario::{Scenario, SweepPlot};
 use derail_sim::sweep::{CaseOutcome, run_sweep, table};
 use serde_json::json;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
-
-#[derive(clap::Args)]
-pub struct SweepArgs {
-    /// Scenario file with a [sweep] section, e.g. scenarios/fig11.toml
-    #[arg(value_name = "SCENARIO.toml")]
-    pub(crate) scenario: PathBuf,
-    /// Output directory (created if needed): sweep.parquet, sweep.csv,
-    /// sweep.json. Written whole or not at all; an earlier derail result
-    /// there is replaced, any other non-empty directory refused. A sweep has
-    /// at most 100 000 cases (docs/limits.md)
-    #[arg(long, value_name = "DIR")]
-    pub(crate) out: PathBuf,
-    /// Worker threads (default: all cores)
-    #[arg(short = 'j', long = "jobs", value_name = "N")]
-    pub(crate) jobs: Option<usize>,
-    /// Draw the sweep's chart (paper Fig. 11 or 13, as the scenario's
-    /// sweep.plot says) to DIR/fig11.svg or DIR/fig13.svg
-    #[arg(long)]
-    pub(crate) plot: bool,
-    /// Override a scenario key for every case (repeatable)
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub(crate) set: Vec<String>,
-}
 
 pub fn run(args: SweepArgs) -> Result<Outcome> {
     let text = std::fs::read_to_string(&args.scenario)
@@ -110,69 +87,6 @@ pub fn run(args: SweepArgs) -> Result<Outcome> {
         &args.out,
     );
     Ok(Outcome::Pass)
-}
-
-/// The failed cases as (index, error), from each case's index and error;
-/// refuses the sweep (exit 2) when every case failed.
-pub(crate) fn failures<'a>(
-    cases: impl Iterator<Item = (usize, Option<&'a String>)>,
-) -> Result<Vec<(usize, &'a str)>> {
-    let mut all = 0;
-    let mut failed = Vec::new();
-    for (index, error) in cases {
-        all += 1;
-        if let Some(e) = error {
-            failed.push((index, e.as_str()));
-        }
-    }
-    if all > 0 && failed.len() == all {
-        bail!("every case failed; the first: {}", failed[0].1);
-    }
-    Ok(failed)
-}
-
-/// The closing lines of a sweep: a warning per failed case (its index and
-/// error), then the cases, the time and where the tables went.
-pub(crate) fn print_done(
-    name: &str,
-    failures: &[(usize, &str)],
-    cases: usize,
-    wall: f64,
-    threads: usize,
-    out: &Path,
-) {
-    for (index, error) in failures {
-        eprintln!("warning: case {index} failed: {error}");
-    }
-    eprintln!(
-        "{name}: {cases} cases in {wall:.2} s on {threads} threads ({:.2} cases/s), {} failed; wrote sweep.parquet, sweep.csv, sweep.json in {}",
-        cases as f64 / wall,
-        failures.len(),
-        out.display()
-    );
-}
-
-/// The worker threads (`-j`, default: all cores).
-pub(crate) fn worker_pool(jobs: Option<usize>) -> Result<rayon::ThreadPool> {
-    if jobs == Some(0) {
-        bail!("-j 0: at least one worker thread is needed");
-    }
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.unwrap_or(0))
-        .build()
-        .context("starting the worker threads")
-}
-
-/// `sweep.parquet` and `sweep.csv` in `out`.
-pub(crate) fn write_tables(out: &Path, columns: &[(String, Vec<f64>)]) -> Result<()> {
-    let refs: Vec<(&str, &[f64])> = columns
-        .iter()
-        .map(|(k, v)| (k.as_str(), v.as_slice()))
-        .collect();
-    for name in ["sweep.parquet", "sweep.csv"] {
-        write_table(&out.join(name), &refs)?;
-    }
-    Ok(())
 }
 
 fn write_json(

@@ -19,8 +19,9 @@
 //! scenarios do.
 
 use super::Outcome;
-use super::simulate::{SimulateArgs, parse_settings};
-use super::sweep::{SweepArgs, failures, print_done, worker_pool, write_tables};
+use super::scenario_cli::{
+    SimulateArgs, SweepArgs, failures, parse_settings, print_done, worker_pool, write_tables,
+};
 use crate::output::result_dir::Staged;
 use crate::progress;
 use anyhow::{Context, Result, bail};
