@@ -44,20 +44,22 @@ def run_rss(cmd):
     return wall, ru.ru_maxrss * 1024, out.decode(), err.decode()
 
 
-def make_data(reps_note):
+def make_data(formats):
+    """The benchmark records of `formats` (made on first use)."""
     DATA.mkdir(exist_ok=True)
     raw = DATA / "hour_raw.mf4"
     mf4 = DATA / "hour.mf4"
     tdms = DATA / "hour.tdms"
-    if not raw.exists() and not (mf4.exists() and tdms.exists()):
+    wanted = [f for f, name in ((mf4, "mf4"), (tdms, "tdms")) if name in formats]
+    if not raw.exists() and not all(f.exists() for f in wanted):
         print(f"generating {raw} (derail synth --benchmark, derail's MDF4 writer) ...", flush=True)
         subprocess.run([DERAIL, "synth", "--benchmark", "--out", raw], check=True, capture_output=True)
-    if not mf4.exists():
+    if mf4 in wanted and not mf4.exists():
         print(f"writing {mf4} with asammdf (compression=2: transposed deflate) ...", flush=True)
         code = ("import sys; from asammdf import MDF; "
                 "MDF(sys.argv[1]).save(sys.argv[2], overwrite=True, compression=2)")
         subprocess.run([PY, "-c", code, raw, mf4], check=True)
-    if not tdms.exists():
+    if tdms in wanted and not tdms.exists():
         print(f"writing {tdms} with npTDMS (segments of 1e6 samples) ...", flush=True)
         code = """
 import sys
@@ -116,8 +118,8 @@ def main():
     ap.add_argument("--reps", type=int, default=5)
     ap.add_argument("--formats", default="mf4,tdms", help="comma list: mf4, tdms")
     args = ap.parse_args()
-    mf4, tdms = make_data(args.reps)
-    for f in (mf4, tdms):
+    mf4, tdms = DATA / "hour.mf4", DATA / "hour.tdms"
+    for f in make_data(args.formats.split(",")):
         with open(f, "rb") as h:  # page cache: every run reads from memory
             while h.read(1 << 24):
                 pass

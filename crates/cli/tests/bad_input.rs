@@ -1003,6 +1003,17 @@ const CASES: &[Case] = &[
     )
     .check(|_, o| short_stderr(o)),
     case(
+        "2",
+        "a FASTSIM grid past its cap is refused before it is allocated",
+        &[
+            "contact", "creep", "--a", "0.006", "--b", "0.004", "--fn", "80000", "--xi", "0.001",
+            "--grid", "100000",
+        ],
+        2,
+        &["FASTSIM grid size", "100000", "1..=1000"],
+    )
+    .check(|_, o| short_stderr(o)),
+    case(
         "6",
         "negative normal force is read as a number",
         &[

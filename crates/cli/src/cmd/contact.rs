@@ -122,7 +122,7 @@ struct CreepArgs {
         allow_hyphen_values = true
     )]
     phi: f64,
-    /// FASTSIM grid: N x N elements over the ellipse's bounding box
+    /// FASTSIM grid: N x N elements over the ellipse's bounding box (1 to 1000)
     #[arg(long, default_value_t = 20, value_name = "N")]
     grid: usize,
     /// FASTSIM traction bound

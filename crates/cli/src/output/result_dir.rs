@@ -88,6 +88,7 @@ impl Staged {
             _ => PathBuf::from("."),
         };
         let created = create_parents(&parent)?;
+        remove_abandoned(&parent, &name);
         let staging = parent.join(format!(".{name}.partial-{}", std::process::id()));
         if staging.exists() {
             fs::remove_dir_all(&staging).ok();
@@ -224,6 +225,36 @@ fn list_files(dir: &Path, rel: &Path, out: &mut Vec<String>) -> Result<()> {
     Ok(())
 }
 
+/// Removes the staging directories of runs into the same target whose
+/// process is gone (killed, e.g. by `kill -9` or the OOM killer, before it
+/// could clean up): `.NAME.partial-PID` with no live process PID. A live
+/// PID's directory is left alone: another derail may be writing it.
+fn remove_abandoned(parent: &Path, name: &str) {
+    let prefix = format!(".{name}.partial-");
+    let Ok(entries) = fs::read_dir(parent) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let file = entry.file_name();
+        let Some(pid) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else {
+            continue;
+        };
+        let Ok(pid) = pid.parse::<u32>() else {
+            continue;
+        };
+        if pid != std::process::id() && !process_alive(pid) {
+            fs::remove_dir_all(entry.path()).ok();
+        }
+    }
+}
+
+/// Whether a process with this id runs (Linux: `/proc/PID`). Where there
+/// is no `/proc`, every process counts as alive, so nothing is removed.
+fn process_alive(pid: u32) -> bool {
+    let proc_root = Path::new("/proc");
+    !proc_root.join("self").exists() || proc_root.join(pid.to_string()).exists()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -260,5 +291,25 @@ mod tests {
         let e = Staged::begin(root.path(), "test").unwrap_err().to_string();
         assert!(e.contains("not a derail result directory"), "{e}");
         assert!(root.path().join("mine.txt").is_file());
+    }
+
+    #[test]
+    fn a_killed_run_s_staging_directory_is_removed_by_the_next_run() {
+        let root = tempfile::tempdir().unwrap();
+        let target = root.path().join("out");
+        // Above Linux's largest pid (4194304): no live process has it.
+        let dead = root.path().join(".out.partial-999999999");
+        fs::create_dir(&dead).unwrap();
+        fs::write(dead.join("summary.json"), "{").unwrap();
+        // A live process's staging (this test's parent shell stands in: pid 1).
+        let live = root.path().join(".out.partial-1");
+        fs::create_dir(&live).unwrap();
+        let other = root.path().join(".other.partial-999999999");
+        fs::create_dir(&other).unwrap();
+        let s = Staged::begin(&target, "test").unwrap();
+        assert!(!dead.exists(), "the dead run's staging is removed");
+        assert!(live.exists(), "a live process's staging is kept");
+        assert!(other.exists(), "another target's staging is not touched");
+        s.commit().unwrap();
     }
 }

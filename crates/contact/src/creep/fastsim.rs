@@ -71,6 +71,9 @@ pub struct TractionField {
     pub slip: Vec<bool>,
 }
 
+/// Largest FASTSIM grid along either axis (elements).
+pub const MAX_GRID_SIDE: usize = 1000;
+
 impl Fastsim {
     /// Checked constructor with the grid over the bounding box (margin 1).
     pub fn new(nx: usize, ny: usize, bound: TractionBound) -> Result<Self, ContactError> {
@@ -84,11 +87,19 @@ impl Fastsim {
         margin: f64,
         bound: TractionBound,
     ) -> Result<Self, ContactError> {
-        if nx == 0 || ny == 0 || nx > 100_000 || ny > 100_000 {
+        // A call costs and (with the field) stores nx * ny elements: the cap
+        // keeps one call under about a second and the field under 60 MB,
+        // far past any grid a creep force needs (CONTACT's own grids are
+        // 10^2 to 10^4 elements; ours converge by 50 x 50, docs/validation.md).
+        if nx == 0 || ny == 0 || nx > MAX_GRID_SIDE || ny > MAX_GRID_SIDE {
             return Err(ContactError::InvalidInput {
                 name: "FASTSIM grid size",
-                value: nx.min(ny) as f64,
-                reason: "needs 1..=100000 elements per direction",
+                value: if nx == 0 || ny == 0 {
+                    0.0
+                } else {
+                    nx.max(ny) as f64
+                },
+                reason: "needs 1..=1000 elements per direction (at most 10^6 elements)",
             });
         }
         if !(margin.is_finite() && margin >= 1.0) {

@@ -171,6 +171,10 @@ impl TdmsReader {
             usize::try_from(o.samples()).map_err(|_| self.corrupt("too many samples".into()))?;
         let mut out = vec![0.0; n];
         crate::memory::prefer_huge_pages(&out);
+        if t == TDMS_F64 && cfg!(target_endian = "little") && o.pieces.iter().all(|p| p.stride == 8)
+        {
+            return self.contiguous_f64(o, req, out);
+        }
         let mut at = 0usize;
         let mut buf: Vec<u8> = Vec::new();
         for p in &o.pieces {
@@ -201,7 +205,49 @@ impl TdmsReader {
         }
         Ok(out)
     }
+
+    /// A channel of contiguous little-endian float64 pieces (what DAQ
+    /// software writes by default): each piece is read straight into the
+    /// channel's memory, with no buffer between (the copy through a buffer
+    /// was a third of the read's CPU time), then scaled and checked in place.
+    fn contiguous_f64(
+        &self,
+        o: &Object,
+        req: &ColumnRequest,
+        mut out: Vec<f64>,
+    ) -> Result<Vec<f64>, IoError> {
+        let mut at = 0usize;
+        for p in &o.pieces {
+            let n = p.count as usize;
+            let target = &mut out[at..at + n];
+            // Every bit pattern is a valid f64 and the host is little-endian
+            // (checked by the caller), so the file's bytes are the values.
+            let bytes =
+                unsafe { std::slice::from_raw_parts_mut(target.as_mut_ptr().cast::<u8>(), n * 8) };
+            for (k, chunk) in bytes.chunks_mut(READ_PIECE as usize).enumerate() {
+                let offset = p.offset + (k as u64) * READ_PIECE;
+                self.src.read_into(offset, chunk).ok_or_else(|| {
+                    self.corrupt(format!(
+                        "raw data of {} runs past the end of the file (truncated?)",
+                        o.path
+                    ))
+                })?;
+            }
+            if req.scale != 1.0 {
+                target.iter_mut().for_each(|v| *v *= req.scale);
+            }
+            if let Some(i) = target.iter().position(|v| !v.is_finite()) {
+                let raw = target[i] / req.scale;
+                return Err(not_finite(self.src.path(), req, at + i, 0, raw));
+            }
+            at += n;
+        }
+        Ok(out)
+    }
 }
+
+/// TDMS's data type code of float64 (`tdsTypeDoubleFloat`).
+const TDMS_F64: u32 = 10;
 
 /// Values of TDMS type `t` at `stride` in `bytes`, times `scale`.
 fn convert(t: u32, bytes: &[u8], stride: usize, size: usize, scale: f64, out: &mut [f64]) {
