@@ -49,6 +49,22 @@ fn unused_force_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
         .collect()
 }
 
+/// The file's columns named like a track channel (`curvature`, `radius`,
+/// `curve_radius`) that are not in the record: read without a unit, they
+/// are left out (`derail_criteria::EvalConfig::unread_track_columns`).
+pub fn unread_track_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
+    let Ok(columns) = derail_io::table_reader::table_columns(record) else {
+        return Vec::new();
+    };
+    let read = |c: &str| loaded.provenance.channels.iter().any(|r| r.column == c);
+    columns
+        .iter()
+        .map(|c| c.trim())
+        .filter(|c| ["curvature", "radius", "curve_radius"].contains(c) && !read(c))
+        .map(str::to_string)
+        .collect()
+}
+
 fn load_factor(loaded: &LoadedRecord) -> Vec<String> {
     let file = loaded.provenance.file.display();
     let mut out = Vec::new();

@@ -92,6 +92,7 @@ pub fn from_evaluation<'a>(
                     set: s.preset.clone(),
                     criterion: s.criterion.clone(),
                     reason: s.reason.clone(),
+                    subject: s.subject.clone(),
                 })
             })
             .collect(),

@@ -339,7 +339,11 @@ impl Verdict {
     }
 }
 
-/// A criterion not judged because an optional input was missing.
+/// A criterion not judged: an input it needs is missing (an optional
+/// input, the static wheel loads of K, the track geometry of a zone), or
+/// its value is undefined for one wheel or axle (a wheel unloaded
+/// throughout under a rule that does not count unloaded time). Never a
+/// PASS or a FAIL.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Skipped {
     /// The criteria set.
@@ -348,6 +352,9 @@ pub struct Skipped {
     pub criterion: String,
     /// Why it was not judged.
     pub reason: String,
+    /// The wheel, axle or bogie side it was not judged for ("1L",
+    /// "axle 2"); `None`: not judged for any.
+    pub subject: Option<String>,
 }
 
 /// Provenance of the criteria set.
@@ -423,9 +430,16 @@ impl Evaluation {
         self.chains.first().map_or(&[], |c| &c.axles)
     }
 
-    /// Whether every verdict passes (and there is at least one).
+    /// Whether every verdict passes (and there is at least one). Criteria
+    /// not judged ([`Evaluation::skipped`]) are neither: see
+    /// [`Evaluation::fails`].
     pub fn passes(&self) -> bool {
         !self.verdicts.is_empty() && self.verdicts.iter().all(|v| v.pass)
+    }
+
+    /// Whether a judged verdict fails.
+    pub fn fails(&self) -> bool {
+        self.verdicts.iter().any(|v| !v.pass)
     }
 
     /// Every exceedance event of every chain, wheel and limit, in order.

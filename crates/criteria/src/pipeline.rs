@@ -66,6 +66,11 @@ pub struct EvalConfig {
     /// Test sections the user gives (running distance and radius), used as
     /// they are instead of sections found from the radius channel.
     pub sections: Option<Vec<TrackSection>>,
+    /// Columns of the file named like a track channel (`curvature`,
+    /// `radius`, `curve_radius`) that were not read because the file gives
+    /// no unit for them (a CSV column never does): the zoned criteria's
+    /// "not judged" says so and how to give the unit.
+    pub unread_track_columns: Vec<String>,
 }
 
 /// Evaluates `record` against `set`. Errors name the wheel, axle, criterion
@@ -150,12 +155,12 @@ pub fn evaluate_sets(
         distance.as_deref(),
         config.track_channel.as_deref(),
         config.sections.as_deref(),
+        &config.unread_track_columns,
     );
     let cx = Context {
         record,
         has_distance: distance.is_some(),
         yq_limit: config.yq_limit,
-        unbalance: &unbalance,
         signals: &signal_inputs,
         track: &track,
     };

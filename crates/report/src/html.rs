@@ -52,10 +52,18 @@ b.dataset.height=document.documentElement.scrollHeight;})();";
 pub(crate) fn page(input: &ReportInput, charts: &[RenderedChart]) -> String {
     let mut h =
         String::with_capacity(charts.iter().map(|c| c.svg.len()).sum::<usize>() + 64 * 1024);
-    let verdict = if input.passes() {
-        ("pass", "PASS")
+    // PASS or FAIL over the judged verdicts; the criteria not judged are
+    // counted beside it, never in it.
+    let verdict = if input.verdicts.is_empty() {
+        ("fail", "NOT JUDGED".to_string())
+    } else if input.passes() {
+        ("pass", "PASS".to_string())
     } else {
-        ("fail", "FAIL")
+        ("fail", "FAIL".to_string())
+    };
+    let verdict = match input.skipped.len() {
+        0 => verdict,
+        n => (verdict.0, format!("{} ({n} not judged)", verdict.1)),
     };
     let _ = write!(
         h,
@@ -72,7 +80,11 @@ pub(crate) fn page(input: &ReportInput, charts: &[RenderedChart]) -> String {
     h.push_str("<section id=\"verdicts\"><h2>Verdicts</h2>\n");
     h.push_str(&verdict_table(&input.verdicts));
     if !input.skipped.is_empty() {
-        h.push_str("<p>Not judged:</p>\n");
+        let _ = writeln!(
+            h,
+            "<p>Not judged ({}: neither PASS nor FAIL; the result above is over the judged verdicts only):</p>",
+            input.skipped.len()
+        );
         h.push_str(&skipped_table(&input.skipped));
     }
     h.push_str("</section>\n<section id=\"config\"><h2>Configuration used</h2>\n");

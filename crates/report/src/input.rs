@@ -87,6 +87,8 @@ pub struct SkippedRow {
     pub set: String,
     pub criterion: String,
     pub reason: String,
+    /// The wheel, axle or bogie side; `None`: not judged for any.
+    pub subject: Option<String>,
 }
 
 /// A stretch of the record.

@@ -42,14 +42,15 @@ pub(crate) fn verdict_table(rows: &[VerdictRow]) -> String {
 
 pub(crate) fn skipped_table(rows: &[SkippedRow]) -> String {
     let mut h = String::from(
-        "<table><thead><tr><th>set</th><th>criterion</th><th>reason</th></tr></thead><tbody>\n",
+        "<table><thead><tr><th>set</th><th>criterion</th><th>subject</th><th>result</th><th>reason</th></tr></thead><tbody>\n",
     );
     for s in rows {
         let _ = writeln!(
             h,
-            "<tr><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr class=\"not-judged\"><td>{}</td><td>{}</td><td>{}</td><td>NOT JUDGED</td><td>{}</td></tr>",
             esc(&s.set),
             esc(&s.criterion),
+            esc(s.subject.as_deref().unwrap_or("-")),
             esc(&s.reason)
         );
     }

@@ -65,6 +65,7 @@ pub fn run(args: DemoArgs) -> Result<Outcome> {
         json: false,
         no_hash: false,
         timings: false,
+        strict: false,
     };
     let eval_args = EvaluateArgs {
         record,
@@ -85,6 +86,7 @@ pub fn run(args: DemoArgs) -> Result<Outcome> {
         json: false,
         no_hash: false,
         timings: false,
+        strict: false,
     };
     let outcome = run_in(&eval_args, Some(&out), Some(&shown))?;
     write(&spec, &mdf_args.record)?;

@@ -11,7 +11,7 @@ use crate::output::result_dir::Staged;
 use crate::output::series::{SeriesFiles, SeriesFormat};
 use crate::output::summary::SummaryJson;
 use crate::output::table::TerminalTable;
-use crate::output::{Run, Sink};
+use crate::output::{Run, RunResult, Sink};
 use anyhow::{Context, Result, bail};
 use derail_criteria::{
     CriteriaSet, EvalConfig, Evaluation, StaticLoadSource, UnloadedThreshold, builtin_names,
@@ -73,7 +73,9 @@ pub struct EvaluateArgs {
     #[arg(long, value_name = "NEWTONS", value_parser = parse_newtons)]
     pub unloaded_newtons: Option<f64>,
     /// Static wheel loads for K: mean over this time stretch FROM:TO [s]
-    /// (default: the given static loads, else the longest standstill)
+    /// (default: the measured static loads of the channel map or the file,
+    /// else the mean over the longest standstill, speed below 0.1 m/s for
+    /// 1 s or more; never the nominal Q0: without any, K is not judged)
     #[arg(long, value_name = "FROM:TO", value_parser = parse_stretch)]
     pub static_stretch: Option<(f64, f64)>,
     /// Test sections for the zoned criteria (EN 14363, GB/T 5599): a CSV or
@@ -103,6 +105,12 @@ pub struct EvaluateArgs {
     /// Print the time spent reading, evaluating and writing to stderr
     #[arg(long)]
     pub timings: bool,
+    /// Count a criterion that could not be judged (a missing input, a value
+    /// undefined throughout) as a failure: exit 1 instead of 0 (or 3 when
+    /// nothing at all could be judged). Without it the result is PASS or
+    /// FAIL over the judged verdicts, with the NOT JUDGED count beside it
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// A static wheel load: a 40 t axle load is 2e5 N per wheel.
@@ -209,6 +217,7 @@ pub fn eval_config(args: &EvaluateArgs, loaded: &LoadedRecord, series: bool) -> 
         bogies: (!loaded.provenance.bogies.is_empty()).then(|| loaded.provenance.bogies.clone()),
         track_channel: args.track_channel.clone(),
         sections: None,
+        unread_track_columns: crate::plausibility::unread_track_columns(&args.record, loaded),
     }
 }
 
@@ -321,6 +330,7 @@ pub fn run_in(
         evaluations: &evaluations,
         sets: &sets,
         warnings: &warnings,
+        strict: args.strict,
     };
     let written = Instant::now();
     if let Some(dir) = out {
@@ -350,10 +360,10 @@ pub fn run_in(
             loaded.record.wheels.len()
         );
     }
-    Ok(if run.passes() {
-        Outcome::Pass
-    } else {
-        Outcome::Fail
+    Ok(match run.result() {
+        RunResult::Pass => Outcome::Pass,
+        RunResult::Fail => Outcome::Fail,
+        RunResult::NotJudged => Outcome::NotJudged,
     })
 }
 

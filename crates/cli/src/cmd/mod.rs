@@ -20,8 +20,12 @@ use std::process::ExitCode;
 pub enum Outcome {
     /// The command succeeded and every criterion evaluated passes (exit 0).
     Pass,
-    /// At least one criterion fails (exit 1).
+    /// At least one judged criterion fails, or, with `--strict`, one could
+    /// not be judged (exit 1).
     Fail,
+    /// No criterion could be judged at all (exit 3): neither a pass nor a
+    /// failure of the vehicle, and not bad input either.
+    NotJudged,
 }
 
 impl Outcome {
@@ -29,6 +33,7 @@ impl Outcome {
         match self {
             Outcome::Pass => ExitCode::SUCCESS,
             Outcome::Fail => ExitCode::from(1),
+            Outcome::NotJudged => ExitCode::from(3),
         }
     }
 }

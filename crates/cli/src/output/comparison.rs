@@ -225,7 +225,10 @@ pub fn render(run: &Run) -> String {
 }
 
 fn set_header(e: &Evaluation) -> String {
-    let verdict = if e.passes() { "PASS" } else { "FAIL" };
+    // A set that judged nothing neither passes nor fails.
+    let verdict = super::Counts::of(std::slice::from_ref(e))
+        .result(false)
+        .word();
     format!("{} [{}] {verdict}", e.set.name, e.set.confidence.letter())
 }
 

@@ -26,6 +26,8 @@ pub struct Run<'a> {
     pub sets: &'a [CriteriaSet],
     /// Plausibility warnings about the input (also printed on stderr).
     pub warnings: &'a [String],
+    /// `--strict`: a criterion not judged counts as a failure.
+    pub strict: bool,
 }
 
 impl Run<'_> {
@@ -38,16 +40,105 @@ impl Run<'_> {
             .join(",")
     }
 
-    /// Whether every verdict of every set passes.
+    /// Whether the run passes: something was judged, no judged verdict
+    /// fails and (with `--strict`) nothing was left not judged.
     pub fn passes(&self) -> bool {
-        self.evaluations.iter().all(Evaluation::passes)
+        self.result() == RunResult::Pass
     }
 
-    /// (failed, total) verdict counts over all sets.
+    /// (failed, total) judged verdict counts over all sets.
     pub fn verdict_counts(&self) -> (usize, usize) {
-        let all = self.evaluations.iter().flat_map(|e| &e.verdicts);
-        let total = all.clone().count();
-        (all.filter(|v| !v.pass).count(), total)
+        let c = self.counts();
+        (c.failed, c.judged)
+    }
+
+    /// The judged, passed, failed and not judged counts over all sets.
+    pub fn counts(&self) -> Counts {
+        Counts::of(self.evaluations)
+    }
+
+    /// The overall result (`docs/outputs.md`, "Result and exit code").
+    pub fn result(&self) -> RunResult {
+        self.counts().result(self.strict)
+    }
+}
+
+/// How many verdicts were judged, passed and failed, and how many criteria
+/// (per wheel, axle or zone where that is how far they got) were not judged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct Counts {
+    pub judged: usize,
+    pub passed: usize,
+    pub failed: usize,
+    pub not_judged: usize,
+}
+
+impl Counts {
+    pub fn of(evaluations: &[Evaluation]) -> Self {
+        let verdicts = evaluations.iter().flat_map(|e| &e.verdicts);
+        let judged = verdicts.clone().count();
+        let failed = verdicts.filter(|v| !v.pass).count();
+        Counts {
+            judged,
+            passed: judged - failed,
+            failed,
+            not_judged: evaluations.iter().map(|e| e.skipped.len()).sum(),
+        }
+    }
+
+    /// FAIL when a judged verdict fails (or, `strict`, one was not
+    /// judged); NOT JUDGED when nothing was judged; else PASS.
+    pub fn result(self, strict: bool) -> RunResult {
+        if self.failed > 0 || (strict && self.not_judged > 0) {
+            RunResult::Fail
+        } else if self.judged == 0 {
+            RunResult::NotJudged
+        } else {
+            RunResult::Pass
+        }
+    }
+
+    /// The result line's parenthesis: `0 of 12 judged verdicts fail; 52
+    /// not judged` (the short form `0 of 4 verdicts fail` when everything
+    /// was judged).
+    pub fn describe(self, strict: bool) -> String {
+        let fails = if self.not_judged == 0 {
+            format!("{} of {} verdicts fail", self.failed, self.judged)
+        } else {
+            format!(
+                "{} of {} judged verdicts fail; {} not judged",
+                self.failed, self.judged, self.not_judged
+            )
+        };
+        match self.result(strict) {
+            RunResult::NotJudged => format!(
+                "no criterion could be judged: {} not judged, reasons above",
+                self.not_judged
+            ),
+            RunResult::Fail if strict && self.failed == 0 => {
+                format!("--strict: not judged counts as failing; {fails}")
+            }
+            _ => fails,
+        }
+    }
+}
+
+/// The overall result of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunResult {
+    Pass,
+    Fail,
+    NotJudged,
+}
+
+impl RunResult {
+    /// `PASS`, `FAIL`, `NOT JUDGED` (summary.json's `result`).
+    pub fn word(self) -> &'static str {
+        match self {
+            RunResult::Pass => "PASS",
+            RunResult::Fail => "FAIL",
+            RunResult::NotJudged => "NOT JUDGED",
+        }
     }
 }
 

@@ -2,9 +2,9 @@
 //! actually used and every verdict. The keys listed in `docs/outputs.md` (and
 //! issue #2) are stable; new keys may be added. Undefined values are `null`.
 
-use super::{Run, Sink, atomic};
+use super::{Counts, Run, RunResult, Sink, atomic};
 use anyhow::Result;
-use derail_criteria::{AxleResult, Evaluation, Subject, Verdict, WheelResult};
+use derail_criteria::{AxleResult, Evaluation, Skipped, Subject, Verdict, WheelResult};
 use serde_json::{Value, json};
 use std::path::PathBuf;
 
@@ -34,6 +34,9 @@ pub fn summary(run: &Run) -> Value {
         "derail_version": env!("CARGO_PKG_VERSION"),
         "criteria_set": run.set_names(),
         "pass": run.passes(),
+        "result": run.result().word(),
+        "strict": run.strict,
+        "counts": run.counts(),
         "verdicts_failed": failed,
         "verdicts_total": total,
         "input": {
@@ -49,9 +52,9 @@ pub fn summary(run: &Run) -> Value {
         "wheels": first.map(|e| e.wheels().iter().map(wheel).collect::<Vec<_>>()).unwrap_or_default(),
         "axles": first.map(|e| e.axles().iter().map(axle).collect::<Vec<_>>()).unwrap_or_default(),
         "verdicts": verdicts,
-        "skipped": run.evaluations.iter().flat_map(|e| &e.skipped).collect::<Vec<_>>(),
+        "skipped": run.evaluations.iter().flat_map(|e| &e.skipped).map(not_judged).collect::<Vec<_>>(),
         "warnings": run.warnings,
-        "sets": run.evaluations.iter().map(set_detail).collect::<Vec<_>>(),
+        "sets": run.evaluations.iter().map(|e| set_detail(e, run.strict)).collect::<Vec<_>>(),
     })
 }
 
@@ -80,11 +83,26 @@ fn config(run: &Run) -> Value {
     })
 }
 
-fn set_detail(e: &Evaluation) -> Value {
+/// A criterion not judged: set, criterion, subject (`null`: not judged for
+/// any), reason, and `status` "not_judged".
+fn not_judged(s: &Skipped) -> Value {
+    json!({
+        "preset": s.preset,
+        "criterion": s.criterion,
+        "subject": s.subject,
+        "reason": s.reason,
+        "status": "not_judged",
+    })
+}
+
+fn set_detail(e: &Evaluation, strict: bool) -> Value {
+    let counts = Counts::of(std::slice::from_ref(e));
     json!({
         "name": e.set.name,
         "confidence": e.set.confidence,
-        "pass": e.passes(),
+        "pass": counts.result(strict) == RunResult::Pass,
+        "result": counts.result(strict).word(),
+        "counts": counts,
         "bogies": e.bogies,
         "zones": e.zones,
         "wheels": e.wheels().iter().map(wheel).collect::<Vec<_>>(),
@@ -161,6 +179,7 @@ fn verdict(e: &Evaluation, v: &Verdict) -> Value {
         "statistic": v.statistic,
         "unit": v.unit,
         "pass": v.pass,
+        "status": if v.pass { "passed" } else { "failed" },
         "threshold": v.threshold,
         "at_t_s": v.at_t,
         "at_s_m": v.at_s,

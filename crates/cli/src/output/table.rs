@@ -1,10 +1,11 @@
 //! The terminal table: governing values per wheel and axle of each set, then
-//! every verdict with PASS/FAIL and where it occurs.
+//! every verdict with PASS/FAIL and where it occurs, and every criterion not
+//! judged with NOT JUDGED and why; the result line over what was judged.
 
 use super::text::{Table, amount};
 use super::{Run, Sink};
 use anyhow::Result;
-use derail_criteria::{Evaluation, Verdict};
+use derail_criteria::{Evaluation, Skipped, Verdict};
 use std::io::Write;
 
 pub struct TerminalTable<W: Write> {
@@ -87,8 +88,9 @@ fn verdict_cells(v: &Verdict) -> Vec<String> {
     if let Some(s) = v.at_s {
         place.push(format!("s={s:.1} m"));
     }
-    // A value within its limit that fails says why (unloaded samples).
-    if !v.pass && v.sense.holds(v.comparison, v.value, v.limit) {
+    // A value within its limit that fails says why (unloaded samples), as
+    // does an undefined one (a wheel unloaded throughout, +inf).
+    if !v.pass && (v.sense.holds(v.comparison, v.value, v.limit) || !v.value.is_finite()) {
         place.extend(v.note.clone());
     }
     vec![
@@ -99,6 +101,20 @@ fn verdict_cells(v: &Verdict) -> Vec<String> {
         format!("{} {}", v.relation(), amount(v.limit, v.unit)),
         if v.pass { "PASS".into() } else { "FAIL".into() },
         place.join(", "),
+    ]
+}
+
+/// A criterion not judged, as a row of the verdict table: its reason in
+/// the last column.
+fn not_judged_cells(e: &Evaluation, s: &Skipped) -> Vec<String> {
+    vec![
+        format!("{} [{}]", s.preset, e.set.confidence.letter()),
+        s.criterion.clone(),
+        s.subject.clone().unwrap_or_else(|| "-".into()),
+        "-".into(),
+        "-".into(),
+        "NOT JUDGED".into(),
+        s.reason.clone(),
     ]
 }
 
@@ -150,11 +166,7 @@ impl<W: Write> Sink for TerminalTable<W> {
                 verdicts.row(verdict_cells(v));
             }
             for s in &e.skipped {
-                writeln!(
-                    self.out,
-                    "not judged: {} / {}: {}",
-                    s.preset, s.criterion, s.reason
-                )?;
+                verdicts.row(not_judged_cells(e, s));
             }
         }
         writeln!(self.out, "\nverdicts")?;
@@ -164,11 +176,12 @@ impl<W: Write> Sink for TerminalTable<W> {
             write!(self.out, "{}", super::comparison::render(run))?;
             writeln!(self.out, "{}", super::comparison::LEGEND)?;
         }
-        let (failed, total) = run.verdict_counts();
-        let result = if run.passes() { "PASS" } else { "FAIL" };
+        let counts = run.counts();
         writeln!(
             self.out,
-            "\nresult: {result} ({failed} of {total} verdicts fail)"
+            "\nresult: {} ({})",
+            run.result().word(),
+            counts.describe(run.strict)
         )?;
         Ok(())
     }

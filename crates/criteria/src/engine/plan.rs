@@ -4,10 +4,8 @@
 //! filter setting, with what their passes compute. The passes
 //! (`chain.rs`) and the judgement (`judge/`) read the plan.
 
-use std::collections::BTreeMap;
-
 use crate::engine::signals::{Signal, SignalInputs};
-use crate::evaluation::{Skipped, Unbalance};
+use crate::evaluation::Skipped;
 use crate::formulas::filter::FilterSpec;
 use crate::formulas::margin::Threshold;
 use crate::formulas::window::WindowSpec;
@@ -75,8 +73,6 @@ pub(crate) struct Context<'a> {
     pub record: &'a Record,
     pub has_distance: bool,
     pub yq_limit: Option<f64>,
-    /// K per axle, or why it is unknown.
-    pub unbalance: &'a BTreeMap<u32, std::result::Result<Unbalance, String>>,
     pub signals: &'a SignalInputs<'a>,
     pub track: &'a Track<'a>,
 }

@@ -131,6 +131,7 @@ fn skipped(set: &CriteriaSet, c: &Criterion, reason: String) -> Skipped {
         preset: set.name.clone(),
         criterion: c.id.clone(),
         reason,
+        subject: None,
     }
 }
 
@@ -298,20 +299,8 @@ fn axle_limits(c: &Criterion, cx: &Context) -> Result<Vec<Limit>> {
                 present: if left.is_some() { "left" } else { "right" },
             });
         }
-        if c.quantity == Quantity::KRatio {
-            let reason = match cx.unbalance.get(&axle) {
-                Some(Ok(_)) => None,
-                Some(Err(reason)) => Some(reason.clone()),
-                None => Some("the static wheel loads were not determined".to_string()),
-            };
-            if let Some(reason) = reason {
-                return Err(CriteriaError::StaticLoadsUnknown {
-                    axle,
-                    criterion: c.id.clone(),
-                    reason,
-                });
-            }
-        }
+        // An axle without known static loads keeps its limit: the judge
+        // reports its K as not judged, with the reason (`judge/verdict.rs`).
         out.push(Limit {
             target: Target::Axle(axle),
             zone: None,

@@ -13,11 +13,16 @@ use crate::formulas::unbalance::{
 };
 use crate::record::{Record, WheelChannels, WheelId};
 
+/// Why K is not judged when no static load was measured (issue #11 §3).
+pub(crate) const NOT_MEASURED: &str =
+    "no measured static wheel loads; give them in the channel map or --static-stretch";
+
 /// K per axle, or why it is unknown.
 pub(crate) type UnbalanceMap = BTreeMap<u32, std::result::Result<Unbalance, String>>;
 
-/// K per axle, or why it is unknown. Without a K criterion only the cheap
-/// source (given Q0) is tried under `Auto`.
+/// K per axle, or why it is unknown. Under `Auto`: the measured static
+/// loads, else the mean over the longest standstill (only when a criterion
+/// needs K); never the nominal Q0.
 pub(crate) fn static_unbalance(
     record: &Record,
     source: StaticLoadSource,
@@ -47,10 +52,10 @@ pub(crate) fn static_unbalance(
                     out.insert(axle, k.map_err(|e| e.to_string()));
                     continue;
                 }
+                // The nominal Q0 is never taken for a static load under
+                // `Auto`: equal Q0 on both wheels gives K = 1 whatever the
+                // vehicle (issue #11 §3). A standstill is measured.
                 let source = match source {
-                    StaticLoadSource::Auto if l.q0.is_some() && r.q0.is_some() => {
-                        StaticLoadSource::Given
-                    }
                     StaticLoadSource::Auto if needs_k => StaticLoadSource::Stationary,
                     other => other,
                 };
@@ -81,9 +86,7 @@ fn static_loads<'a>(
         )
     };
     let (ql0, qr0, origin) = match source {
-        StaticLoadSource::Auto => {
-            return Err("no static wheel loads given (q0) for both wheels".into());
-        }
+        StaticLoadSource::Auto => return Err(NOT_MEASURED.into()),
         StaticLoadSource::Given => match (l.q0, r.q0) {
             (Some(a), Some(b)) => (a, b, StaticLoadOrigin::Given),
             _ => return Err("q0 is not given for both wheels".into()),
@@ -96,12 +99,12 @@ fn static_loads<'a>(
         }
         StaticLoadSource::Stationary => {
             let v = speed_cache.get_or_insert_with(|| speed(record));
-            let v = v.as_ref().ok_or(
-                "no q0 given, and the record has no speed or distance channel to find a standstill",
-            )?;
-            let (first, last) = stationary_stretch(t, v).ok_or(
-                "no q0 given, and the record has no standstill (speed < 0.1 m/s for at least 1 s)",
-            )?;
+            let v = v.as_ref().ok_or_else(|| {
+                format!("{NOT_MEASURED} (the record has no speed or distance channel to find a standstill in)")
+            })?;
+            let (first, last) = stationary_stretch(t, v).ok_or_else(|| {
+                format!("{NOT_MEASURED} (the record has no standstill: speed below 0.1 m/s for at least 1 s)")
+            })?;
             let (a, b) = from_stretch(first, last);
             (
                 a,

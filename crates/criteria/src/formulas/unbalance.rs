@@ -24,11 +24,13 @@ pub fn unbalance_ratio(ql0: f64, qr0: f64) -> Result<f64> {
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum StaticLoadSource {
-    /// A given stretch if any, else the wheels' given Q0, else the longest
-    /// stationary stretch of the record.
+    /// The measured static wheel loads if given, else the longest
+    /// stationary stretch of the record; never the nominal Q0 (equal Q0 on
+    /// both wheels would give K = 1 whatever the vehicle).
     #[default]
     Auto,
-    /// The wheels' given static loads (`q0` in the channel map).
+    /// The wheels' given nominal static loads Q0 (an assumption, labelled
+    /// `given` in the result; the command line never chooses it).
     Given,
     /// The mean wheel loads over the samples with `from_s <= t <= to_s`.
     Stretch {

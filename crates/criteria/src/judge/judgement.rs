@@ -62,3 +62,42 @@ impl Judgement {
 pub(crate) fn counts_unloaded(c: &Criterion) -> bool {
     c.on_unloaded == UnloadedPolicy::Exceeds
 }
+
+/// A criterion for one wheel, axle or derived channel: judged, or not
+/// judged with the reason (its value is undefined and its rule does not
+/// count the undefined samples).
+pub(crate) enum Outcome {
+    Judged(Judgement),
+    NotJudged(String),
+}
+
+impl From<Judgement> for Outcome {
+    fn from(j: Judgement) -> Self {
+        Outcome::Judged(j)
+    }
+}
+
+/// A value undefined throughout (`what`, e.g. "Y/Q"), because `who` is
+/// unloaded: under a rule that counts unloaded samples as exceeding (paper
+/// section 4.2.2 (3): unloaded is Y/Q = +inf) the criterion fails with the
+/// value +inf; under a rule that leaves them out nothing is left to judge.
+pub(crate) fn undefined_throughout(
+    c: &Criterion,
+    limit: f64,
+    who: &str,
+    what: &str,
+    at: (Option<f64>, Option<f64>),
+) -> Outcome {
+    if counts_unloaded(c) {
+        let mut j = Judgement::plain(f64::INFINITY, limit, c, at);
+        j.unloaded_note = Some(format!(
+            "{who}: {what} undefined throughout (unloaded), counted as exceeding"
+        ));
+        Outcome::Judged(j)
+    } else {
+        Outcome::NotJudged(format!(
+            "{who}: {what} is undefined throughout (unloaded at every sample) and criterion `{}` leaves unloaded samples out (on_unloaded = \"ignore\"); check the wheel load channel and its sign",
+            c.id
+        ))
+    }
+}

@@ -19,7 +19,7 @@ use crate::evaluation::SignalSubject;
 use crate::evaluation::{ChainResult, Skipped, Subject, Unbalance, Verdict, WheelResult};
 use crate::formulas::comparison::LimitSense;
 use crate::formulas::window::{Domain, WindowMean};
-use crate::judge::judgement::{Judgement, counts_unloaded};
+use crate::judge::judgement::{Judgement, Outcome, counts_unloaded, undefined_throughout};
 use crate::judge::runs::{judge_inverse_time, judge_runs, wheel_runs};
 use crate::judge::zones::{sections_with_windows, zone_value};
 use crate::record::WheelId;
@@ -77,11 +77,12 @@ pub(crate) fn judge(
                         preset: set.name.clone(),
                         criterion: c.id.clone(),
                         reason,
+                        subject: None,
                     });
                 }
                 continue;
             }
-            let (subject, bogie, j) = match l.target {
+            let (subject, bogie, outcome) = match l.target {
                 Target::Wheel(i) => {
                     let w = &chain.expect("wheel criteria have a chain").wheels[i];
                     (Subject::Wheel(w.id), None, judge_wheel(p, w, l, plan)?)
@@ -97,7 +98,18 @@ pub(crate) fn judge(
                     (subject, bogie, judge_signal(p, sig, l, plan)?)
                 }
             };
-            out.push(verdict(set, c, l, plan, subject, bogie, j));
+            match outcome {
+                Outcome::Judged(j) => out.push(verdict(set, c, l, plan, subject, bogie, j)),
+                Outcome::NotJudged(reason) => {
+                    let v = verdict(set, c, l, plan, subject, bogie, nothing(c));
+                    skipped.push(Skipped {
+                        preset: set.name.clone(),
+                        criterion: c.id.clone(),
+                        reason,
+                        subject: Some(v.place()),
+                    });
+                }
+            }
         }
     }
     Ok((out, skipped))
@@ -155,6 +167,12 @@ fn verdict(
         confidence: c.confidence_in(set),
         bogie,
     }
+}
+
+/// A placeholder judgement, only to name the subject of a criterion not
+/// judged.
+fn nothing(c: &Criterion) -> Judgement {
+    Judgement::plain(f64::NAN, f64::NAN, c, (None, None))
 }
 
 /// A truck side is named by its leading wheel and its bogie.
@@ -218,30 +236,52 @@ fn judge_window_values(
     Ok(j)
 }
 
-fn judge_wheel(p: &Planned, w: &WheelResult, l: &Limit, plan: &Plan) -> Result<Judgement> {
+fn judge_wheel(p: &Planned, w: &WheelResult, l: &Limit, plan: &Plan) -> Result<Outcome> {
     let c = p.criterion;
     let limit = l.value;
+    let who = format!("wheel {}", w.id);
+    // No loaded sample: Y/Q is undefined throughout (spec §2.4); the
+    // criteria that count unloaded time judge it, the others cannot.
+    if c.quantity == Quantity::Yq
+        && w.yq_max.is_none()
+        && let Outcome::NotJudged(why) = undefined_throughout(c, limit, &who, "Y/Q", (None, None))
+    {
+        return Ok(Outcome::NotJudged(why));
+    }
     if let LimitRule::InverseTime {
         limit: base,
         below_s,
     } = c.limit
     {
-        return Ok(judge_inverse_time(c, w, limit, base, below_s));
+        return Ok(judge_inverse_time(c, w, limit, base, below_s).into());
     }
     match (c.quantity, c.duration, p.window) {
         (Quantity::Yq, Some(rule), _) => {
-            Ok(judge_runs(c, wheel_runs(w, limit), limit, rule, "Y/Q"))
+            let mut j = judge_runs(c, wheel_runs(w, limit), limit, rule, "Y/Q");
+            if w.yq_max.is_none() {
+                j.unloaded_note = Some(format!(
+                    "{who} unloaded at every sample (Y/Q undefined throughout), counted as exceeding"
+                ));
+            }
+            Ok(j.into())
         }
         (Quantity::Yq, None, Some(k)) if c.needs_window_values() => {
             let values = w.window_values[k].as_deref().unwrap_or_default();
-            judge_window_values(p, values, l, plan, || format!("wheel {}", w.id))
+            judge_window_values(p, values, l, plan, || format!("wheel {}", w.id)).map(Outcome::from)
         }
         (Quantity::Yq, None, Some(k)) => {
             let summary = &w.windows[k];
-            let peak = summary.max.ok_or_else(|| CriteriaError::NoDefinedWindow {
-                wheel: w.id,
-                criterion: c.id.clone(),
-            })?;
+            let Some(peak) = summary.max else {
+                // Every window less than half loaded: the sliding mean is
+                // undefined throughout.
+                return Ok(undefined_throughout(
+                    c,
+                    limit,
+                    &who,
+                    "the sliding mean of Y/Q (every window less than half loaded)",
+                    (None, None),
+                ));
+            };
             let mut j = Judgement::plain(
                 peak.mean,
                 limit,
@@ -263,20 +303,16 @@ fn judge_wheel(p: &Planned, w: &WheelResult, l: &Limit, plan: &Plan) -> Result<J
                     summary.partial
                 ));
             }
-            Ok(j)
+            Ok(j.into())
         }
         (Quantity::Yq, None, None) => {
-            let peak = w.yq_max.ok_or(CriteriaError::AlwaysUnloaded {
-                wheel: w.id,
-                q_eps: w.q_eps,
-            })?;
+            let Some(peak) = w.yq_max else {
+                return Ok(undefined_throughout(c, limit, &who, "Y/Q", (None, None)));
+            };
             Ok(
-                Judgement::plain(peak.value, limit, c, (Some(peak.t), peak.s)).with_unloaded(
-                    c,
-                    "wheel",
-                    w.unloaded_s,
-                    w.unloaded_samples,
-                ),
+                Judgement::plain(peak.value, limit, c, (Some(peak.t), peak.s))
+                    .with_unloaded(c, "wheel", w.unloaded_s, w.unloaded_samples)
+                    .into(),
             )
         }
         (Quantity::DqQ0, ..) => {
@@ -284,12 +320,7 @@ fn judge_wheel(p: &Planned, w: &WheelResult, l: &Limit, plan: &Plan) -> Result<J
                 wheel: w.id,
                 needed_for: format!("criterion `{}` (dQ/Q0)", c.id),
             })?;
-            Ok(Judgement::plain(
-                peak.value,
-                limit,
-                c,
-                (Some(peak.t), peak.s),
-            ))
+            Ok(Judgement::plain(peak.value, limit, c, (Some(peak.t), peak.s)).into())
         }
         (q, ..) => Err(CriteriaError::InvalidConfig(format!(
             "criterion `{}`: `{}` is not a wheel quantity",
@@ -299,7 +330,7 @@ fn judge_wheel(p: &Planned, w: &WheelResult, l: &Limit, plan: &Plan) -> Result<J
     }
 }
 
-fn judge_signal(p: &Planned, sig: &SignalResult, l: &Limit, plan: &Plan) -> Result<Judgement> {
+fn judge_signal(p: &Planned, sig: &SignalResult, l: &Limit, plan: &Plan) -> Result<Outcome> {
     let c = p.criterion;
     let who = || sig.subject.to_string();
     if let Some(rule) = c.duration {
@@ -321,7 +352,7 @@ fn judge_signal(p: &Planned, sig: &SignalResult, l: &Limit, plan: &Plan) -> Resu
         if c.quantity.unit() == "N" {
             j.threshold = Some(l.value);
         }
-        return Ok(j);
+        return Ok(j.into());
     }
     if let Some(spec) = c.window {
         let values = sig
@@ -330,7 +361,7 @@ fn judge_signal(p: &Planned, sig: &SignalResult, l: &Limit, plan: &Plan) -> Resu
             .position(|w| w.spec == spec)
             .map(|k| sig.window_values[k].as_slice())
             .unwrap_or_default();
-        return judge_window_values(p, values, l, plan, who);
+        return judge_window_values(p, values, l, plan, who).map(Outcome::from);
     }
     let two_sided = c.quantity.two_sided();
     let peak = match c.sense {
@@ -341,22 +372,24 @@ fn judge_signal(p: &Planned, sig: &SignalResult, l: &Limit, plan: &Plan) -> Resu
         },
         LimitSense::Upper => sig.max,
     };
-    let peak = peak.ok_or_else(|| {
-        CriteriaError::InvalidConfig(format!("{}: criterion `{}`: no defined value", who(), c.id))
-    })?;
+    let Some(peak) = peak else {
+        // The denominator is unloaded at every sample.
+        return Ok(undefined_throughout(
+            c,
+            l.value,
+            &who(),
+            c.quantity.symbol(Default::default()),
+            (None, None),
+        ));
+    };
     let value = if two_sided {
         peak.value.abs()
     } else {
         peak.value
     };
-    Ok(
-        Judgement::plain(value, l.value, c, (Some(peak.t), peak.s)).with_unloaded(
-            c,
-            "the bogie side",
-            sig.unloaded_s,
-            sig.unloaded_samples,
-        ),
-    )
+    Ok(Judgement::plain(value, l.value, c, (Some(peak.t), peak.s))
+        .with_unloaded(c, "the bogie side", sig.unloaded_s, sig.unloaded_samples)
+        .into())
 }
 
 fn judge_axle(
@@ -365,41 +398,43 @@ fn judge_axle(
     limit: f64,
     chains: &[ChainResult],
     unbalance: &BTreeMap<u32, std::result::Result<Unbalance, String>>,
-) -> Result<Judgement> {
+) -> Result<Outcome> {
     let c = p.criterion;
     match c.quantity {
         Quantity::KRatio => {
+            // K from assumed loads would be a tautology (1 for equal Q0):
+            // without measured static loads K is not judged.
             let k = match unbalance.get(&axle) {
                 Some(Ok(k)) => k,
-                other => {
-                    let reason = match other {
-                        Some(Err(reason)) => reason.clone(),
-                        _ => "the static wheel loads were not determined".to_string(),
-                    };
-                    return Err(CriteriaError::StaticLoadsUnknown {
-                        axle,
-                        criterion: c.id.clone(),
-                        reason,
-                    });
+                Some(Err(reason)) => {
+                    return Ok(Outcome::NotJudged(format!("axle {axle}: {reason}")));
+                }
+                None => {
+                    return Ok(Outcome::NotJudged(format!(
+                        "axle {axle}: the static wheel loads were not determined"
+                    )));
                 }
             };
-            Ok(Judgement::plain(k.k, limit, c, (None, None)))
+            Ok(Judgement::plain(k.k, limit, c, (None, None)).into())
         }
         Quantity::AxleSumYq => {
             let chain = &chains[p.chain.expect("axle sums have a chain")];
             let a = chain.axles.iter().find(|a| a.axle == axle).ok_or_else(|| {
                 CriteriaError::InvalidConfig(format!("axle {axle} missing from its chain"))
             })?;
-            let peak = a
-                .sum_abs_yq_max
-                .ok_or(CriteriaError::AxleSumUndefined { axle })?;
-            Ok(
-                Judgement::plain(peak.value, limit, c, (Some(peak.t), peak.s)).with_unloaded(
+            let Some(peak) = a.sum_abs_yq_max else {
+                return Ok(undefined_throughout(
                     c,
-                    "a wheel",
-                    a.either_unloaded_s,
-                    a.either_unloaded_samples,
-                ),
+                    limit,
+                    &format!("axle {axle}"),
+                    "the axle sum of |Y/Q| (a wheel unloaded at every sample)",
+                    (None, None),
+                ));
+            };
+            Ok(
+                Judgement::plain(peak.value, limit, c, (Some(peak.t), peak.s))
+                    .with_unloaded(c, "a wheel", a.either_unloaded_s, a.either_unloaded_samples)
+                    .into(),
             )
         }
         q => Err(CriteriaError::InvalidConfig(format!(

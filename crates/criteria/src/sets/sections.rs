@@ -121,11 +121,15 @@ impl<'a> Track<'a> {
         s: Option<&'a [f64]>,
         channel: Option<&str>,
         table: Option<&'a [TrackSection]>,
+        unread: &[String],
     ) -> Self {
         Self {
             t: &record.time,
             s,
-            radius: radius_channel(record, channel),
+            radius: radius_channel(record, channel).map_err(|why| match unread.first() {
+                Some(col) if why.is_empty() && channel.is_none() => unread_note(col),
+                _ => why,
+            }),
             speed: crate::formulas::position::speed(record),
             table,
         }
@@ -341,6 +345,17 @@ fn time_at(s: &[f64], t: &[f64], x: f64) -> f64 {
         return t[i];
     }
     t[i - 1] + (x - s0) / (s1 - s0) * (t[i] - t[i - 1])
+}
+
+/// Why a file's column named like a track channel is no curve radius: its
+/// unit is unknown (it says whether it is a curvature or a radius).
+fn unread_note(col: &str) -> String {
+    format!(
+        ": the file's column `{col}` is not read because the file gives no unit for it (a CSV \
+         column never does), so it is unknown whether it is a curvature [1/m] or a radius [m]; \
+         give its unit in a channel map (--channels MAP.toml with [[aux]] name = \"{col}\", \
+         column = \"{col}\", unit = \"1/m\" or \"m\"; docs/channel-map.md)"
+    )
 }
 
 /// The record's radius channel: `channel` when named, else `curvature`,

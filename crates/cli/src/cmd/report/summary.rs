@@ -128,6 +128,7 @@ pub(super) fn skipped(summary: &Value) -> Vec<SkippedRow> {
             set: text(&s["preset"]),
             criterion: text(&s["criterion"]),
             reason: text(&s["reason"]),
+            subject: s["subject"].as_str().map(str::to_string),
         })
         .collect()
 }
