@@ -11,6 +11,7 @@ mod output;
 mod plausibility;
 mod progress;
 mod report_input;
+mod set_origin;
 mod track_sections;
 mod work_size;
 

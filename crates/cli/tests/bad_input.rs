@@ -5,8 +5,9 @@
 //! no staging directory or partial file left.
 //!
 //! One table, grouped by the sections (`§2` work sizes, `§4`
-//! nonsense, `§5` one run per result directory, `§6` messages); a case is a
-//! row, so the `§3` cases (what is judged) can be added the same way. A
+//! nonsense, `§5` one run per result directory, `§6` messages, `§3` what
+//! is judged: NOT JUDGED, --strict, exit 3, K, unloaded wheels); a case is a
+//! row. A
 //! case may prepare its directory (`setup`) and check more than the exit
 //! code and stderr (`check`).
 
@@ -75,6 +76,192 @@ impl Case {
 const ALWAYS_NEVER: &[&str] = &["panicked", "RUST_BACKTRACE", "unexpected argument '-"];
 
 const CASES: &[Case] = &[
+    // §3: what is judged. The synthetic record has a `curvature` column
+    // (no unit in a CSV: not read), so EN 14363's five zoned criteria
+    // cannot be judged; rtri-dynamic judges its 4 wheels.
+    case(
+        "3",
+        "a set that judges nothing is not a FAIL",
+        &[
+            "evaluate",
+            "clean.csv",
+            "--q0",
+            "58800",
+            "--flange-angle",
+            "70",
+            "--criteria",
+            "en14363",
+            "--out",
+            "out",
+        ],
+        3,
+        &[],
+    )
+    .check(nothing_judged),
+    case(
+        "3",
+        "--strict: not judged counts as failing",
+        &[
+            "evaluate",
+            "clean.csv",
+            "--q0",
+            "58800",
+            "--flange-angle",
+            "70",
+            "--criteria",
+            "en14363",
+            "--strict",
+        ],
+        1,
+        &[],
+    )
+    .check(strict_fails),
+    case(
+        "3",
+        "PASS over what was judged, NOT JUDGED beside it",
+        &[
+            "evaluate",
+            "clean.csv",
+            "--q0",
+            "58800",
+            "--yq-limit",
+            "10",
+            "--criteria",
+            "rtri-dynamic,en14363",
+            "--out",
+            "out",
+            "--report",
+        ],
+        0,
+        &[],
+    )
+    .check(pass_beside_not_judged),
+    case(
+        "3",
+        "--strict with a partial judgement",
+        &[
+            "evaluate",
+            "clean.csv",
+            "--q0",
+            "58800",
+            "--yq-limit",
+            "10",
+            "--criteria",
+            "rtri-dynamic,en14363",
+            "--strict",
+        ],
+        1,
+        &[],
+    )
+    .check(strict_partial),
+    case(
+        "3",
+        "the skip note names the unit and the channel map",
+        &[
+            "evaluate",
+            "clean.csv",
+            "--q0",
+            "58800",
+            "--flange-angle",
+            "70",
+            "--criteria",
+            "en14363",
+        ],
+        3,
+        &[],
+    )
+    .check(skip_note_says_unit),
+    case(
+        "3",
+        "a wheel unloaded throughout fails rtri-dynamic",
+        &[
+            "evaluate",
+            "unloaded.csv",
+            "--q0",
+            "58800",
+            "--flange-angle",
+            "70",
+            "--out",
+            "out",
+        ],
+        1,
+        &[],
+    )
+    .never(&["error"])
+    .check(unloaded_fails_every_set),
+    case(
+        "3",
+        "a wheel unloaded throughout fails every set alike",
+        &[
+            "evaluate",
+            "unloaded.csv",
+            "--q0",
+            "58800",
+            "--flange-angle",
+            "70",
+            "--criteria",
+            "all",
+            "--out",
+            "out",
+        ],
+        1,
+        &[],
+    )
+    .never(&["error"])
+    .check(unloaded_fails_every_set),
+    case(
+        "3",
+        "K from the nominal Q0 is not judged",
+        &[
+            "evaluate",
+            "unbalanced.csv",
+            "--criteria",
+            "rtri-unbalance",
+            "--q0",
+            "60000",
+            "--out",
+            "out",
+        ],
+        3,
+        &[],
+    )
+    .check(k_not_judged),
+    case(
+        "3",
+        "K from a stretch is judged",
+        &[
+            "evaluate",
+            "unbalanced.csv",
+            "--criteria",
+            "rtri-unbalance",
+            "--q0",
+            "60000",
+            "--static-stretch",
+            "0:30",
+            "--out",
+            "out",
+        ],
+        1,
+        &[],
+    )
+    .check(k_from_stretch),
+    case(
+        "3",
+        "K from measured static loads in the channel map",
+        &[
+            "evaluate",
+            "unbalanced.csv",
+            "--channels",
+            "unbalanced.toml",
+            "--criteria",
+            "rtri-unbalance",
+            "--out",
+            "out",
+        ],
+        1,
+        &[],
+    )
+    .check(k_from_stretch),
     // §2: work sizes checked before anything is allocated.
     case(
         "2",
@@ -1112,6 +1299,53 @@ fn fixtures() -> &'static Path {
             v
         };
         write("axle0.csv", &renamed("Y1L", "Y0L"));
+        // Wheel 1L unloaded at every sample (Q = 0).
+        let q1l = header.split(',').position(|c| c == "Q1L").unwrap();
+        let cells = |l: &str| l.split(',').map(str::to_string).collect::<Vec<_>>();
+        let unloaded: Vec<String> = lines
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let mut c = cells(l);
+                if i > 0 {
+                    c[q1l] = "0.0".into();
+                }
+                c.join(",")
+            })
+            .collect();
+        write("unloaded.csv", &unloaded);
+        // Left wheels 80 kN, right wheels 40 kN from start to end, Y 1 kN:
+        // K = 80 / 40 = 2.000 on both axles.
+        let unbalanced: Vec<String> = lines
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let mut c = cells(l);
+                if i > 0 {
+                    for (k, name) in header.split(',').enumerate() {
+                        match (name.chars().next(), name.ends_with('L')) {
+                            (Some('Q'), true) => c[k] = "80000.0".into(),
+                            (Some('Q'), false) => c[k] = "40000.0".into(),
+                            (Some('Y'), _) => c[k] = "1000.0".into(),
+                            _ => {}
+                        }
+                    }
+                }
+                c.join(",")
+            })
+            .collect();
+        write("unbalanced.csv", &unbalanced);
+        let mut map = String::from(
+            "time = { column = \"time\", unit = \"s\" }\nspeed = { column = \"speed\", unit = \"m/s\" }\n[defaults]\nq0 = \"60 kN\"\nflange_angle = \"70 deg\"\n",
+        );
+        for axle in 1..=2 {
+            for (side, load) in [("L", "80 kN"), ("R", "40 kN")] {
+                map.push_str(&format!(
+                    "[[wheel]]\nid = \"{axle}{side}\"\ny = {{ column = \"Y{axle}{side}\", unit = \"N\" }}\nq = {{ column = \"Q{axle}{side}\", unit = \"N\" }}\nstatic_load = \"{load}\"\n"
+                ));
+            }
+        }
+        std::fs::write(d.join("unbalanced.toml"), map).unwrap();
         let mut unused = own(&lines);
         unused[0] = format!("{header},Y2r,Y02L");
         for l in unused.iter_mut().skip(1) {
@@ -1243,6 +1477,169 @@ fn summary_warns(dir: &Path, needles: &[&str]) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+fn stdout_has(o: &Output, needles: &[&str]) -> Result<(), String> {
+    let out = String::from_utf8_lossy(&o.stdout);
+    match needles.iter().find(|n| !out.contains(*n)) {
+        Some(n) => Err(format!("stdout lacks {n:?}:\n{out}")),
+        None => Ok(()),
+    }
+}
+
+fn stdout_lacks(o: &Output, needles: &[&str]) -> Result<(), String> {
+    let out = String::from_utf8_lossy(&o.stdout);
+    match needles.iter().find(|n| out.contains(*n)) {
+        Some(n) => Err(format!("stdout has {n:?}")),
+        None => Ok(()),
+    }
+}
+
+/// summary.json's `result` and `counts` (judged, passed, failed, not judged).
+fn counts_are(dir: &Path, result: &str, counts: [u64; 4]) -> Result<(), String> {
+    let s = summary(dir)?;
+    let c = &s["counts"];
+    let got =
+        ["judged", "passed", "failed", "not_judged"].map(|k| c[k].as_u64().unwrap_or(u64::MAX));
+    if s["result"] != result || got != counts {
+        return Err(format!(
+            "result {} counts {c}, expected {result} {counts:?}",
+            s["result"]
+        ));
+    }
+    let statuses = s["skipped"].as_array().map_or(0, |a| {
+        a.iter().filter(|v| v["status"] == "not_judged").count()
+    });
+    (statuses as u64 == counts[3])
+        .then_some(())
+        .ok_or(format!("{statuses} skipped entries say not_judged"))
+}
+
+fn nothing_judged(d: &Path, o: &Output) -> Result<(), String> {
+    stdout_has(
+        o,
+        &["result: NOT JUDGED (no criterion could be judged: 5 not judged"],
+    )?;
+    stdout_lacks(o, &["PASS", "FAIL"])?;
+    counts_are(d, "NOT JUDGED", [0, 0, 0, 5])?;
+    (summary(d)?["pass"] == false)
+        .then_some(())
+        .ok_or("pass is not false".into())
+}
+
+fn strict_fails(_: &Path, o: &Output) -> Result<(), String> {
+    stdout_has(
+        o,
+        &["result: FAIL (--strict: not judged counts as failing;"],
+    )
+}
+
+fn pass_beside_not_judged(d: &Path, o: &Output) -> Result<(), String> {
+    // 4 wheels judged by yq_t0 at Y/Q 10 (never exceeded), 5 not judged.
+    stdout_has(
+        o,
+        &[
+            "result: PASS (0 of 4 judged verdicts fail; 5 not judged)",
+            "NOT JUDGED",
+        ],
+    )?;
+    counts_are(d, "PASS", [4, 4, 0, 5])?;
+    let s = summary(d)?;
+    let statuses: Vec<&str> = s["verdicts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|v| v["status"].as_str())
+        .collect();
+    (statuses == ["passed"; 4] && s["pass"] == true && s["sets"][1]["result"] == "NOT JUDGED")
+        .then_some(())
+        .ok_or(format!(
+            "statuses {statuses:?}, pass {}, sets {}",
+            s["pass"], s["sets"]
+        ))?;
+    let html = std::fs::read_to_string(d.join("out/report.html")).map_err(|e| e.to_string())?;
+    [
+        "PASS (5 not judged)",
+        "<td>NOT JUDGED</td>",
+        "Not judged (5:",
+    ]
+    .iter()
+    .find(|n| !html.contains(*n))
+    .map_or(Ok(()), |n| Err(format!("report.html lacks {n:?}")))
+}
+
+fn strict_partial(_: &Path, o: &Output) -> Result<(), String> {
+    stdout_has(
+        o,
+        &[
+            "result: FAIL (--strict: not judged counts as failing; 0 of 4 judged verdicts fail; 5 not judged)",
+        ],
+    )
+}
+
+fn skip_note_says_unit(_: &Path, o: &Output) -> Result<(), String> {
+    stdout_has(
+        o,
+        &[
+            "the file's column `curvature` is not read because the file gives no unit for it",
+            "channel map",
+            "[[aux]]",
+        ],
+    )
+}
+
+fn unloaded_fails_every_set(d: &Path, o: &Output) -> Result<(), String> {
+    // Every verdict of wheel 1L fails, in every set that judges it.
+    let s = summary(d)?;
+    let of_1l: Vec<&serde_json::Value> = s["verdicts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|v| v["wheel"] == "1L" && v["bogie"].is_null())
+        .collect();
+    if of_1l.is_empty() || of_1l.iter().any(|v| v["pass"] != false) {
+        return Err(format!("verdicts of 1L: {of_1l:?}"));
+    }
+    let not_judged_1l = s["skipped"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|v| v["subject"] == "1L")
+        .count();
+    (not_judged_1l == 0)
+        .then_some(())
+        .ok_or("1L not judged somewhere".to_string())?;
+    stdout_has(o, &["result: FAIL"])
+}
+
+fn k_not_judged(d: &Path, o: &Output) -> Result<(), String> {
+    stdout_has(
+        o,
+        &[
+            "axle 1: no measured static wheel loads; give them in the channel map or --static-stretch",
+            "NOT JUDGED",
+        ],
+    )?;
+    stdout_lacks(o, &["1.000"])?;
+    counts_are(d, "NOT JUDGED", [0, 0, 0, 2])?;
+    let s = summary(d)?;
+    (s["axles"][0]["k_ratio"].is_null())
+        .then_some(())
+        .ok_or(format!("k_ratio {}", s["axles"][0]["k_ratio"]))
+}
+
+fn k_from_stretch(d: &Path, o: &Output) -> Result<(), String> {
+    // 80 kN / 40 kN = 2.000 > 1.5 on both axles.
+    stdout_has(o, &["2.000"])?;
+    counts_are(d, "FAIL", [2, 0, 2, 0])?;
+    let s = summary(d)?;
+    let k: Vec<f64> = s["verdicts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v["value"].as_f64().unwrap())
+        .collect();
+    (k == [2.0, 2.0]).then_some(()).ok_or(format!("K {k:?}"))
 }
 
 fn once(o: &Output, needle: &str) -> Result<(), String> {
@@ -1378,7 +1775,7 @@ fn bad_input_is_refused_clearly_and_leaves_nothing() {
 
 #[test]
 fn every_section_has_cases() {
-    for section in ["2", "4", "5", "6"] {
+    for section in ["2", "3", "4", "5", "6"] {
         let n = CASES.iter().filter(|c| c.section == section).count();
         assert!(n >= 5, "§{section}: {n} cases");
     }

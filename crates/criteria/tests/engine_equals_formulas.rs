@@ -301,8 +301,8 @@ fn check_wheels_and_axles(
                 1e-12,
                 r.duration() * 1e-3
             ));
-            // K from the wheels' static loads.
-            let k = a.k.expect("Q0 given");
+            // K from the measured static loads (the wheels' Q0 here).
+            let k = a.k.expect("static loads given");
             let q0 = |w: usize| r.wheels[w].q0.unwrap();
             prop_assert_eq!(k.k, unbalance_ratio(q0(l), q0(rt)).unwrap());
         } else if let (Some(p), Some((v, _))) = (a.sum_abs_yq_max, best) {
@@ -454,7 +454,13 @@ proptest! {
         let r = record(&shape);
         let cutoff = shape.rate / 40.0;
         let sets = [every_index(&l, "plain", None), every_index(&l, "filtered", Some(cutoff))];
-        let config = EvalConfig { series: true, ..EvalConfig::default() };
+        // K needs measured static loads: the wheels' Q0 given as measured.
+        let measured = r.wheels.iter().filter_map(|w| Some((w.id, w.q0?))).collect();
+        let config = EvalConfig {
+            series: true,
+            measured_static_loads: measured,
+            ..EvalConfig::default()
+        };
         let evals = evaluate_sets(&r, &sets, &config).expect("the record evaluates");
         let mut kinds = std::collections::BTreeSet::new();
         for eval in &evals {

@@ -207,11 +207,40 @@ fn missing_or_bad_inputs_are_named() {
         Err(CriteriaError::TimeNotIncreasing { index: 500, .. })
     ));
 
-    // A wheel that never carries load is a channel problem, not a verdict.
+    // A wheel that never carries load: its Y/Q is undefined throughout.
+    // Under the paper's rule (unloaded counts as exceeding, Y/Q = +inf) the
+    // peak criterion fails with the value +inf; under a rule that leaves
+    // unloaded samples out it is not judged, with the reason; never an
+    // error, never a pass.
     let mut rec = lifted_record();
     rec.wheels[1].q = vec![-1.0; 1000];
-    let err = evaluate(&rec, &set, &EvalConfig::default()).unwrap_err();
-    assert!(matches!(err, CriteriaError::AlwaysUnloaded { .. }), "{err}");
+    let e = evaluate(&rec, &set, &EvalConfig::default()).unwrap();
+    let v = e
+        .verdicts
+        .iter()
+        .find(|v| v.criterion == "yq_max" && v.place() == "1R")
+        .unwrap();
+    assert!(!v.pass && v.value == f64::INFINITY, "{v:?}");
+    assert!(v.note.as_deref().unwrap().contains("undefined throughout"));
+    let mut ignoring = set.clone();
+    ignoring
+        .criteria
+        .iter_mut()
+        .for_each(|c| c.on_unloaded = derail_criteria::UnloadedPolicy::Ignore);
+    let e = evaluate(&rec, &ignoring, &EvalConfig::default()).unwrap();
+    assert!(
+        e.verdicts
+            .iter()
+            .all(|v| v.place() != "1R" || v.criterion != "yq_max")
+    );
+    let s = e.skipped.iter().find(|s| s.criterion == "yq_max").unwrap();
+    assert_eq!(s.subject.as_deref(), Some("1R"));
+    assert!(
+        s.reason
+            .starts_with("wheel 1R: Y/Q is undefined throughout"),
+        "{}",
+        s.reason
+    );
 
     // Axle sums need both wheels.
     let mut rec = lifted_record();

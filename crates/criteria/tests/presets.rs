@@ -196,7 +196,15 @@ fn turnout_record() -> derail_criteria::Record {
 #[test]
 fn rtri_turnout_by_hand() {
     let set = CriteriaSet::builtin("rtri-turnout").unwrap();
-    let e = evaluate(&turnout_record(), &set, &EvalConfig::default()).unwrap();
+    // K needs measured static loads (a weighing): 50 kN and 40 kN.
+    let config = EvalConfig {
+        measured_static_loads: vec![
+            (WheelId::new(1, Side::Left), 50e3),
+            (WheelId::new(1, Side::Right), 40e3),
+        ],
+        ..EvalConfig::default()
+    };
+    let e = evaluate(&turnout_record(), &set, &config).unwrap();
     // Y/Q max: 0.9 and 0.2 < 1.1.
     assert!(verdict(&e, "yq_max", w(1, Side::Left)).pass);
     assert!((verdict(&e, "yq_max", w(1, Side::Left)).value - 0.9).abs() < 1e-12);
@@ -217,12 +225,37 @@ fn rtri_turnout_by_hand() {
     let t0 = verdict(&e, "yq_t0", w(1, Side::Left));
     assert!(t0.pass && (t0.value - 0.1005).abs() < 1e-9, "{t0:?}");
     assert_eq!(verdict(&e, "yq_t0", w(1, Side::Right)).value, 0.0);
-    // K from the given static loads: 50 / 40 = 1.25 <= 1.5.
+    // K from the measured static loads: 50 / 40 = 1.25 <= 1.5.
     let k = verdict(&e, "k_ratio", Subject::Axle(1));
     assert!(k.pass && (k.value - 1.25).abs() < 1e-12);
-    assert_eq!(e.axles()[0].k.unwrap().origin, StaticLoadOrigin::Given);
+    assert_eq!(e.axles()[0].k.unwrap().origin, StaticLoadOrigin::Measured);
     assert_eq!(e.verdicts.len(), 2 + 2 + 1 + 2 + 1);
     assert!(e.skipped.is_empty());
+}
+
+/// The nominal Q0 is no static load: with Q0 = 50 kN and 40 kN given but
+/// nothing measured (and no standstill: the record runs at 5 m/s), K is not
+/// judged for axle 1, with the reason, and no K is reported.
+#[test]
+fn rtri_turnout_does_not_take_k_from_the_nominal_q0() {
+    let set = CriteriaSet::builtin("rtri-turnout").unwrap();
+    let e = evaluate(&turnout_record(), &set, &EvalConfig::default()).unwrap();
+    assert!(e.verdicts.iter().all(|v| v.criterion != "k_ratio"));
+    assert_eq!(e.skipped.len(), 1, "{:?}", e.skipped);
+    let s = &e.skipped[0];
+    assert_eq!(
+        (s.criterion.as_str(), s.subject.as_deref()),
+        ("k_ratio", Some("axle 1"))
+    );
+    assert!(
+        s.reason.starts_with(
+            "axle 1: no measured static wheel loads; give them in the channel map or --static-stretch"
+        ),
+        "{}",
+        s.reason
+    );
+    assert!(e.axles()[0].k.is_none() && e.unbalance.is_empty());
+    assert_eq!(e.verdicts.len(), 2 + 2 + 1 + 2);
 }
 
 #[test]
@@ -295,14 +328,20 @@ fn rtri_unbalance_from_a_standstill() {
     assert!((verdict(&e, "k_ratio", Subject::Axle(2)).value - 2.5).abs() < 1e-12);
     let e = evaluate(&rec, &set, &stretch(2.5, 3.5)).unwrap();
     assert!((verdict(&e, "k_ratio", Subject::Axle(2)).value - 1.0).abs() < 1e-12);
-    // No speed, no Q0: an error naming the axle, not a pass.
+    // No speed, nothing measured: not judged per axle with the reason,
+    // never a pass (and nothing is an error).
     let mut blind = rec.clone();
     blind.position = Position::None;
-    let err = evaluate(&blind, &set, &EvalConfig::default()).unwrap_err();
+    let e = evaluate(&blind, &set, &EvalConfig::default()).unwrap();
+    assert!(e.verdicts.is_empty() && !e.passes() && !e.fails());
+    let subjects: Vec<_> = e.skipped.iter().map(|s| s.subject.as_deref()).collect();
+    assert_eq!(subjects, [Some("axle 1"), Some("axle 2")]);
     assert!(
-        err.to_string()
-            .starts_with("axle 1: static wheel loads unknown"),
-        "{err}"
+        e.skipped[0].reason.starts_with(
+            "axle 1: no measured static wheel loads; give them in the channel map or --static-stretch (the record has no speed or distance channel"
+        ),
+        "{}",
+        e.skipped[0].reason
     );
 }
 

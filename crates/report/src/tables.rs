@@ -47,7 +47,7 @@ pub(crate) fn skipped_table(rows: &[SkippedRow]) -> String {
     for s in rows {
         let _ = writeln!(
             h,
-            "<tr class=\"not-judged\"><td>{}</td><td>{}</td><td>{}</td><td>NOT JUDGED</td><td>{}</td></tr>",
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>NOT JUDGED</td><td>{}</td></tr>",
             esc(&s.set),
             esc(&s.criterion),
             esc(s.subject.as_deref().unwrap_or("-")),

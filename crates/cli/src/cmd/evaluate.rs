@@ -12,6 +12,7 @@ use crate::output::series::{SeriesFiles, SeriesFormat};
 use crate::output::summary::SummaryJson;
 use crate::output::table::TerminalTable;
 use crate::output::{Run, RunResult, Sink};
+use crate::set_origin::SetOrigin;
 use anyhow::{Context, Result, bail};
 use derail_criteria::{
     CriteriaSet, EvalConfig, Evaluation, StaticLoadSource, UnloadedThreshold, builtin_names,
@@ -159,37 +160,57 @@ fn parse_stretch(s: &str) -> Result<(f64, f64), String> {
 
 /// A criteria set named on the command line: built-in, or a TOML file.
 pub fn load_set(name: &str) -> Result<CriteriaSet> {
+    Ok(load_set_with_origin(name)?.0)
+}
+
+/// A criteria set and where it came from. A file's errors (its TOML and
+/// its semantic checks) name the file.
+pub fn load_set_with_origin(name: &str) -> Result<(CriteriaSet, SetOrigin)> {
     let path = Path::new(name);
     if name.ends_with(".toml") || path.exists() {
-        let text = std::fs::read_to_string(path)
+        let bytes = std::fs::read(path)
             .with_context(|| format!("cannot read criteria set {}", path.display()))?;
-        return Ok(CriteriaSet::from_toml_str(&text, name)?);
+        let text = String::from_utf8(bytes).map_err(|_| {
+            anyhow::anyhow!("{}: the criteria set is not UTF-8 text", path.display())
+        })?;
+        let set = CriteriaSet::from_toml_str(&text, name).map_err(|e| {
+            let msg = e.to_string();
+            if msg.contains(name) {
+                anyhow::anyhow!(msg)
+            } else {
+                anyhow::anyhow!("{}: {msg}", path.display())
+            }
+        })?;
+        let origin = SetOrigin::file(path.to_path_buf(), text.as_bytes(), &set.name);
+        return Ok((set, origin));
     }
-    CriteriaSet::builtin(name).map_err(|_| {
+    let set = CriteriaSet::builtin(name).map_err(|_| {
         anyhow::anyhow!(
             "unknown criteria set `{name}` (built-in: {}; or give a .toml file)",
             builtin_names().join(", ")
         )
-    })
+    })?;
+    Ok((set, SetOrigin::Builtin))
 }
 
-/// The sets of `--criteria`, with `all` expanded to every built-in set.
-pub fn load_sets(names: &[String]) -> Result<Vec<CriteriaSet>> {
-    let mut sets: Vec<CriteriaSet> = Vec::new();
+/// The sets of `--criteria` (`all`: every built-in set) and where each
+/// came from.
+pub fn load_sets_with_origin(names: &[String]) -> Result<Vec<(CriteriaSet, SetOrigin)>> {
+    let mut sets: Vec<(CriteriaSet, SetOrigin)> = Vec::new();
     for name in names.iter().map(|n| n.trim()).filter(|n| !n.is_empty()) {
         let more = if name == "all" {
             builtin_names()
                 .into_iter()
-                .map(load_set)
+                .map(load_set_with_origin)
                 .collect::<Result<Vec<_>>>()?
         } else {
-            vec![load_set(name)?]
+            vec![load_set_with_origin(name)?]
         };
-        for s in more {
-            if sets.iter().any(|o| o.name == s.name) {
+        for (s, origin) in more {
+            if sets.iter().any(|(o, _)| o.name == s.name) {
                 bail!("criteria set `{}` is given twice", s.name);
             }
-            sets.push(s);
+            sets.push((s, origin));
         }
     }
     if sets.is_empty() {
@@ -302,7 +323,8 @@ pub fn run_in(
         },
         _ => None,
     };
-    let sets = load_sets(&args.criteria)?;
+    let (sets, origins): (Vec<CriteriaSet>, Vec<SetOrigin>) =
+        load_sets_with_origin(&args.criteria)?.into_iter().unzip();
     let started = Instant::now();
     // The reader's errors name the file, the channel and the row.
     let mut loaded = read(args)?;
@@ -331,6 +353,7 @@ pub fn run_in(
         sets: &sets,
         warnings: &warnings,
         strict: args.strict,
+        origins: &origins,
     };
     let written = Instant::now();
     if let Some(dir) = out {

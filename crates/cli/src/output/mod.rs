@@ -28,6 +28,8 @@ pub struct Run<'a> {
     pub warnings: &'a [String],
     /// `--strict`: a criterion not judged counts as a failure.
     pub strict: bool,
+    /// Where each set came from (same order as `evaluations`).
+    pub origins: &'a [crate::set_origin::SetOrigin],
 }
 
 impl Run<'_> {
@@ -55,6 +57,14 @@ impl Run<'_> {
     /// The judged, passed, failed and not judged counts over all sets.
     pub fn counts(&self) -> Counts {
         Counts::of(self.evaluations)
+    }
+
+    /// Where the `i`th set came from (built-in when not recorded).
+    pub fn origin(&self, i: usize) -> crate::set_origin::SetOrigin {
+        self.origins
+            .get(i)
+            .cloned()
+            .unwrap_or(crate::set_origin::SetOrigin::Builtin)
     }
 
     /// The overall result (`docs/outputs.md`, "Result and exit code").

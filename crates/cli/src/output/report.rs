@@ -18,6 +18,10 @@ impl Sink for ReportHtml {
         let source = run.provenance.file.display().to_string();
         let mut input = crate::report_input::from_evaluation(run.record, run.evaluations, &source)?;
         input.source.sha256 = run.provenance.sha256.clone();
+        for (i, set) in input.sets.iter_mut().enumerate() {
+            set.settings
+                .insert(0, ("origin".into(), run.origin(i).describe()));
+        }
         if let Some(path) = &self.page {
             derail_report::write_report(&input, path)
                 .with_context(|| format!("writing {}", path.display()))?;

@@ -54,7 +54,7 @@ pub fn summary(run: &Run) -> Value {
         "verdicts": verdicts,
         "skipped": run.evaluations.iter().flat_map(|e| &e.skipped).map(not_judged).collect::<Vec<_>>(),
         "warnings": run.warnings,
-        "sets": run.evaluations.iter().map(|e| set_detail(e, run.strict)).collect::<Vec<_>>(),
+        "sets": run.evaluations.iter().enumerate().map(|(i, e)| set_detail(e, run, i)).collect::<Vec<_>>(),
     })
 }
 
@@ -64,8 +64,9 @@ pub fn summary(run: &Run) -> Value {
 fn config(run: &Run) -> Value {
     let p = run.provenance;
     json!({
-        "sets": run.evaluations.iter().map(|e| json!({
+        "sets": run.evaluations.iter().enumerate().map(|(i, e)| json!({
             "name": e.set.name,
+            "origin": run.origin(i).to_json(),
             "title": e.set.title,
             "standard": e.set.standard,
             "edition": e.set.edition,
@@ -95,10 +96,11 @@ fn not_judged(s: &Skipped) -> Value {
     })
 }
 
-fn set_detail(e: &Evaluation, strict: bool) -> Value {
-    let counts = Counts::of(std::slice::from_ref(e));
+fn set_detail(e: &Evaluation, run: &Run, i: usize) -> Value {
+    let (counts, strict) = (Counts::of(std::slice::from_ref(e)), run.strict);
     json!({
         "name": e.set.name,
+        "origin": run.origin(i).to_json(),
         "confidence": e.set.confidence,
         "pass": counts.result(strict) == RunResult::Pass,
         "result": counts.result(strict).word(),

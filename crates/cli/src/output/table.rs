@@ -137,7 +137,7 @@ impl<W: Write> Sink for TerminalTable<W> {
             "result",
             "where",
         ]);
-        for e in run.evaluations {
+        for (i, e) in run.evaluations.iter().enumerate() {
             writeln!(
                 self.out,
                 "\n== {} [{:?}: {}]{}",
@@ -150,6 +150,9 @@ impl<W: Write> Sink for TerminalTable<W> {
                     .map(|t| format!(" {t}"))
                     .unwrap_or_default()
             )?;
+            if let origin @ crate::set_origin::SetOrigin::File { .. } = run.origin(i) {
+                writeln!(self.out, "from {}", origin.describe())?;
+            }
             if !e.wheels().is_empty() {
                 write!(self.out, "{}", wheels_table(e))?;
                 write!(self.out, "{}", axles_table(e))?;

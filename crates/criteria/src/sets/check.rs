@@ -63,6 +63,13 @@ fn limit_problem(c: &Criterion) -> Option<String> {
     if !allowed {
         return Some(format!("quantity `{q}` does not take this kind of limit"));
     }
+    if let (Quantity::KRatio, Constant(v)) = (c.quantity, &c.limit)
+        && *v < 1.0
+    {
+        return Some(format!(
+            "key `limit`: constant = {v} is below 1; K = max(QL0, QR0) / min(QL0, QR0) is at least 1"
+        ));
+    }
     if let ByZone(_) = c.limit
         && !c.zones.is_empty()
     {

@@ -146,12 +146,27 @@ impl LimitRule {
         let bad = |v: f64| !v.is_finite();
         match self {
             LimitRule::Constant(v) if bad(*v) => Some(format!("limit {v} is not finite")),
+            // Every quantity a limit bounds is a magnitude (a ratio, a
+            // force, a run length): a negative limit is a typo, not a rule.
+            LimitRule::Constant(v) if *v < 0.0 => Some(format!(
+                "key `limit`: constant = {v} is below zero; a limit of a ratio, force or run length is 0 or more"
+            )),
             LimitRule::ByFlangeAngle(steps) if steps.is_empty() => {
                 Some("the flange angle table is empty".into())
             }
             LimitRule::ByFlangeAngle(steps) => {
                 if steps.iter().any(|s| bad(s.from_deg) || bad(s.value)) {
                     Some("the flange angle table has a value that is not finite".into())
+                } else if let Some(st) = steps.iter().find(|s| !(0.0..90.0).contains(&s.from_deg)) {
+                    Some(format!(
+                        "key `limit.by_flange_angle`: from_deg = {} is outside 0 to below 90 deg (a flange angle)",
+                        st.from_deg
+                    ))
+                } else if let Some(st) = steps.iter().find(|s| s.value < 0.0) {
+                    Some(format!(
+                        "key `limit.by_flange_angle`: value = {} (from_deg = {}) is below zero; a Y/Q limit is 0 or more",
+                        st.value, st.from_deg
+                    ))
                 } else if steps.windows(2).any(|w| w[1].from_deg <= w[0].from_deg) {
                     Some("the flange angle table must list angles in increasing order".into())
                 } else {
