@@ -3,11 +3,13 @@
 //! channel, a static wheel load Q0 a factor of 30 or more off the mean
 //! measured wheel load (N against kN), and a time axis that makes the
 //! running speed impossible for a railway vehicle (ms against s, mm against
-//! m, km/h against m/s). Each is printed on stderr and listed in
+//! m, km/h against m/s), a record too short for a criterion's window or
+//! duration limit, and samples too far apart to resolve a duration limit
+//! (1 Hz data for a 15 ms rule). Each is printed on stderr and listed in
 //! summary.json's `warnings`; the evaluation itself is unchanged.
 
 use crate::numbers::readable;
-use derail_criteria::Position;
+use derail_criteria::{CriteriaSet, Domain, Position, Record};
 use derail_io::LoadedRecord;
 use derail_io::names::looks_like_force_channel;
 use std::path::Path;
@@ -129,4 +131,82 @@ fn speed(loaded: &LoadedRecord) -> Option<String> {
 fn significant(v: f64) -> String {
     let rounded: f64 = format!("{v:.2e}").parse().unwrap_or(v);
     readable(rounded)
+}
+
+/// Warnings about each criterion of `sets` that the record cannot judge
+/// meaningfully: shorter than its window or its duration limit, or sampled
+/// more coarsely than half its duration limit (a run's length is then
+/// mostly interpolation between samples).
+pub fn set_warnings(loaded: &LoadedRecord, sets: &[CriteriaSet]) -> Vec<String> {
+    let file = loaded.provenance.file.display();
+    let r = &loaded.record;
+    let mut out = Vec::new();
+    for set in sets {
+        for c in &set.criteria {
+            let who = format!("criterion `{}` of set `{}`", c.id, set.name);
+            if let Some(w) = c.window
+                && let Some(extent) = extent(r, w.domain)
+                && extent < w.length
+            {
+                out.push(format!(
+                    "{file}: the record covers {} {u}, less than the {} {u} window of {who}: no window fits in it",
+                    significant(extent),
+                    significant(w.length),
+                    u = w.domain.unit()
+                ));
+            }
+            let Some(rule) = c.duration else { continue };
+            let (limit, domain) = (rule.bound().0, rule.domain());
+            let u = domain.unit();
+            if let Some(extent) = extent(r, domain)
+                && extent < limit
+            {
+                out.push(format!(
+                    "{file}: the record covers {} {u}, less than the duration limit {} {u} of {who}: no run in it can reach the limit",
+                    significant(extent),
+                    significant(limit)
+                ));
+            } else if let Some(step) = step(r, domain)
+                && limit > 0.0
+                && step > limit / 2.0
+            {
+                let rate = match domain {
+                    Domain::Time => {
+                        format!("; record at {} Hz or more", readable((2.0 / limit).ceil()))
+                    }
+                    Domain::Distance => String::new(),
+                };
+                out.push(format!(
+                    "{file}: samples {} {u} apart cannot resolve the duration limit {} {u} of {who}: a run's length is mostly interpolation between samples{rate}",
+                    significant(step),
+                    significant(limit)
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// How much time \[s\] or running distance \[m\] the record covers
+/// (distance only from a distance or speed channel).
+fn extent(r: &Record, domain: Domain) -> Option<f64> {
+    match domain {
+        Domain::Time => Some(r.duration()),
+        Domain::Distance => match &r.position {
+            Position::Distance(s) => Some(s.last()? - s.first()?),
+            Position::Speed(v) => Some(
+                r.time
+                    .windows(2)
+                    .zip(v.windows(2))
+                    .map(|(t, v)| (t[1] - t[0]) * (v[0] + v[1]) / 2.0)
+                    .sum(),
+            ),
+            _ => None,
+        },
+    }
+}
+
+/// The mean sample spacing \[s or m\], for two samples or more.
+fn step(r: &Record, domain: Domain) -> Option<f64> {
+    (r.len() >= 2).then(|| extent(r, domain).map(|e| e / (r.len() - 1) as f64))?
 }

@@ -76,6 +76,66 @@ impl Case {
 const ALWAYS_NEVER: &[&str] = &["panicked", "RUST_BACKTRACE", "unexpected argument '-"];
 
 const CASES: &[Case] = &[
+    // §3: a user file keeping a built-in name is recorded as that file.
+    case(
+        "3",
+        "a user file named like a built-in set is not the built-in",
+        &["evaluate", "clean.csv", "--q0", "58800", "--flange-angle", "70", "--criteria", "mine.toml", "--out", "out"],
+        1,
+        &[],
+    )
+    .setup(user_set)
+    .check(origin_is_the_file),
+    case(
+        "3",
+        "a user file's semantic error names the file",
+        &["evaluate", "clean.csv", "--criteria", "dup_id.toml"],
+        2,
+        &["dup_id.toml", "criteria set `rtri-dynamic`", "appears twice"],
+    )
+    .setup(user_set),
+    // §4: a set's limits out of their physical range.
+    case(
+        "4",
+        "a set's negative constant limit",
+        &["evaluate", "clean.csv", "--criteria", "neg_limit.toml"],
+        2,
+        &["neg_limit.toml", "criteria set `rtri-unbalance`", "criterion `k_ratio`", "key `limit`", "-1"],
+    )
+    .setup(user_set),
+    case(
+        "4",
+        "a flange-angle table value below zero",
+        &["evaluate", "clean.csv", "--criteria", "neg_table.toml"],
+        2,
+        &["neg_table.toml", "criteria set `rtri-dynamic`", "criterion `yq_t0`", "key `limit.by_flange_angle`", "value = -0.8"],
+    )
+    .setup(user_set),
+    case(
+        "4",
+        "a flange angle of 200 deg in a table",
+        &["evaluate", "clean.csv", "--criteria", "deg200.toml"],
+        2,
+        &["deg200.toml", "criteria set `rtri-dynamic`", "criterion `yq_t0`", "key `limit.by_flange_angle`", "from_deg = 200"],
+    )
+    .setup(user_set),
+    // §4: plausibility warnings (the run goes on).
+    case(
+        "4",
+        "a record coarser than half a duration limit",
+        &["evaluate", "slow.csv", "--q0", "58800", "--flange-angle", "70", "--out", "out"],
+        1,
+        &["samples 0.05 s apart cannot resolve the duration limit 0.015 s of criterion `yq_t0` of set `rtri-dynamic`", "134 Hz or more"],
+    )
+    .check(|d, _| summary_warns(d, &["cannot resolve the duration limit 0.015 s"])),
+    case(
+        "4",
+        "a record shorter than a duration limit",
+        &["evaluate", "short.csv", "--q0", "58800", "--flange-angle", "70", "--out", "out"],
+        0,
+        &["the record covers 0.004 s, less than the duration limit 0.015 s of criterion `yq_t0` of set `rtri-dynamic`"],
+    )
+    .check(|d, _| summary_warns(d, &["less than the duration limit 0.015 s"])),
     // §3: what is judged. The synthetic record has a `curvature` column
     // (no unit in a CSV: not read), so EN 14363's five zoned criteria
     // cannot be judged; rtri-dynamic judges its 4 wheels.
@@ -1299,6 +1359,8 @@ fn fixtures() -> &'static Path {
             v
         };
         write("axle0.csv", &renamed("Y1L", "Y0L"));
+        // Three rows: 4 ms of record.
+        write("short.csv", &own(&lines[..4]));
         // Wheel 1L unloaded at every sample (Q = 0).
         let q1l = header.split(',').position(|c| c == "Q1L").unwrap();
         let cells = |l: &str| l.split(',').map(str::to_string).collect::<Vec<_>>();
@@ -1477,6 +1539,54 @@ fn summary_warns(dir: &Path, needles: &[&str]) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// User criteria files: rtri-dynamic's own text under its own name, and
+/// copies spoiled in one known way each.
+fn user_set(d: &Path) {
+    let presets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../criteria/src/sets/presets");
+    let dynamic = std::fs::read_to_string(presets.join("rtri-dynamic.toml")).unwrap();
+    let unbalance = std::fs::read_to_string(presets.join("rtri-unbalance.toml")).unwrap();
+    let write = |name: &str, text: String| std::fs::write(d.join(name), text).unwrap();
+    write("mine.toml", dynamic.clone());
+    let criterion = &dynamic[dynamic.find("[[criterion]]").unwrap()..];
+    write("dup_id.toml", format!("{dynamic}\n{criterion}"));
+    write(
+        "neg_limit.toml",
+        unbalance.replace("constant = 1.5", "constant = -1.0"),
+    );
+    write(
+        "neg_table.toml",
+        dynamic.replace("value = 0.8", "value = -0.8"),
+    );
+    write(
+        "deg200.toml",
+        dynamic.replace("from_deg = 70.0", "from_deg = 200.0"),
+    );
+}
+
+/// The set's origin is the file: its path and the SHA-256 of its bytes
+/// (computed here with a second implementation: `sha256sum`).
+fn origin_is_the_file(d: &Path, o: &Output) -> Result<(), String> {
+    let s = summary(d)?;
+    let origin = &s["sets"][0]["origin"];
+    let sum = Command::new("sha256sum")
+        .arg(d.join("mine.toml"))
+        .output()
+        .map_err(|e| e.to_string())?;
+    let expect = String::from_utf8_lossy(&sum.stdout)
+        .split_whitespace()
+        .next()
+        .unwrap_or("")
+        .to_string();
+    if origin["kind"] != "file"
+        || origin["path"] != "mine.toml"
+        || origin["sha256"] != expect.as_str()
+        || origin["shadows_builtin"] != true
+    {
+        return Err(format!("origin {origin}, sha256sum {expect}"));
+    }
+    stdout_has(o, &["from user file mine.toml", "not the built-in set"])
 }
 
 fn stdout_has(o: &Output, needles: &[&str]) -> Result<(), String> {

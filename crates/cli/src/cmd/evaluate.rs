@@ -332,7 +332,8 @@ pub fn run_in(
         loaded.provenance.file = shown.to_path_buf();
     }
     let read_s = started.elapsed().as_secs_f64();
-    let warnings = crate::plausibility::record_warnings(&args.record, &loaded);
+    let mut warnings = crate::plausibility::record_warnings(&args.record, &loaded);
+    warnings.extend(crate::plausibility::set_warnings(&loaded, &sets));
     for w in &warnings {
         eprintln!("warning: {w}");
     }
