@@ -1,9 +1,11 @@
 //! `derail`: safety of railway vehicles against derailment.
 //!
 //! A thin shell: each subcommand parses its arguments, calls the library
-//! crates and writes their plain results. Exit codes: 0 every criterion
-//! passes (or the command succeeded), 1 a criterion fails, 2 bad input or
-//! usage (clap's own usage errors also exit 2).
+//! crates and writes their plain results. Exit codes: 0 every judged
+//! criterion passes (or the command succeeded), 1 a judged criterion fails
+//! (with `evaluate --strict` also: one could not be judged), 2 bad input or
+//! usage (clap's own usage errors also exit 2), 3 `evaluate` could judge no
+//! criterion at all.
 
 mod cmd;
 mod numbers;
@@ -26,7 +28,11 @@ use std::process::ExitCode;
     long_about = "Evaluate measured or simulated wheel/rail forces against derailment criteria \
                   (Y/Q, dQ/Q0, axle sum, time duration t0, sliding means, wheel load unbalance), \
                   compute wheel/rail contact mechanics, and simulate wheel-climb derailment.\n\n\
-                  Exit codes: 0 all criteria pass, 1 a criterion fails, 2 bad input or usage."
+                  Exit codes: 0 every judged criterion passes, 1 a judged criterion fails \
+                  (evaluate --strict: also one that could not be judged), 2 bad input or usage, \
+                  3 no criterion could be judged at all. A criterion that cannot be judged (a \
+                  missing input, a value undefined throughout) is reported as NOT JUDGED with its \
+                  reason, never as PASS or FAIL."
 )]
 struct Cli {
     #[command(subcommand)]
