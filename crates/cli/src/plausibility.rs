@@ -33,14 +33,9 @@ pub fn record_warnings(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
 
 fn unused_force_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
     let file = record.display();
-    let Ok(columns) = derail_io::table_reader::table_columns(record) else {
-        return Vec::new();
-    };
-    let used = |c: &str| loaded.provenance.channels.iter().any(|r| r.column == c);
-    columns
-        .iter()
-        .map(|c| c.trim())
-        .filter(|c| looks_like_force_channel(c) && !used(c))
+    unread_columns(record, loaded)
+        .into_iter()
+        .filter(|c| looks_like_force_channel(c))
         .map(|c| {
             format!(
                 "{file}: column \"{c}\" looks like a wheel force but is not used: the default \
@@ -55,6 +50,15 @@ fn unused_force_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
 /// `curve_radius`) that are not in the record: read without a unit, they
 /// are left out (`derail_criteria::EvalConfig::unread_track_columns`).
 pub fn unread_track_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
+    unread_columns(record, loaded)
+        .into_iter()
+        .filter(|c| ["curvature", "radius", "curve_radius"].contains(&c.as_str()))
+        .collect()
+}
+
+/// The file's columns (trimmed) that feed no channel; none when the format
+/// has no column table (MDF4, TDMS, MAT).
+fn unread_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
     let Ok(columns) = derail_io::table_reader::table_columns(record) else {
         return Vec::new();
     };
@@ -62,7 +66,7 @@ pub fn unread_track_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String>
     columns
         .iter()
         .map(|c| c.trim())
-        .filter(|c| ["curvature", "radius", "curve_radius"].contains(c) && !read(c))
+        .filter(|c| !read(c))
         .map(str::to_string)
         .collect()
 }

@@ -124,7 +124,7 @@ const CASES: &[Case] = &[
         "4",
         "a record coarser than half a duration limit",
         &["evaluate", "slow.csv", "--q0", "58800", "--flange-angle", "70", "--out", "out"],
-        1,
+        0,
         &["samples 0.05 s apart cannot resolve the duration limit 0.015 s of criterion `yq_t0` of set `rtri-dynamic`", "134 Hz or more"],
     )
     .check(|d, _| summary_warns(d, &["cannot resolve the duration limit 0.015 s"])),

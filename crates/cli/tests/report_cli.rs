@@ -110,8 +110,10 @@ fn the_report_of_a_results_directory_matches_the_evaluation_in_memory() {
 
         let loaded =
             read_record(&dir.path().join("record.parquet"), &ReadOptions::default()).unwrap();
+        // As `derail evaluate` does: the file's measured static loads for K.
         let config = derail_criteria::EvalConfig {
             series: true,
+            measured_static_loads: loaded.static_loads(),
             ..Default::default()
         };
         let evaluations: Vec<_> = SETS
