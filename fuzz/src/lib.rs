@@ -192,6 +192,17 @@ pub fn evaluate(
     derail(&argv, out.as_deref())
 }
 
+/// A record file through `derail evaluate RECORD --criteria all`: the
+/// input's first byte holds the options ([`EvaluateOptions`]), the rest is
+/// the file, written as `name` (its extension picks the reader).
+pub fn record(data: &[u8], name: &str) {
+    let Some((options, body)) = options_and_body(data) else {
+        return;
+    };
+    let path = write(name, body);
+    evaluate(EvaluateOptions(options), &path, "all".as_ref(), &[]);
+}
+
 /// A small record in the default channel names (2 axles, 1 s at 100 Hz:
 /// `derail synth --duration 1 --rate 100`, numbers cut to 5 digits): the
 /// record of the targets that fuzz another file (channel maps, criteria

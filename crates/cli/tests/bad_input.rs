@@ -822,6 +822,26 @@ const CASES: &[Case] = &[
         2,
         &["5 is out of range"],
     ),
+    case(
+        "4",
+        "criteria file with an out-of-order flange-angle table names the file",
+        &[
+            "evaluate",
+            "clean.csv",
+            "--q0",
+            "58800",
+            "--flange-angle",
+            "70",
+            "--criteria",
+            "unordered_set.toml",
+        ],
+        2,
+        &[
+            "unordered_set.toml",
+            "criterion `yq_t0`",
+            "increasing order",
+        ],
+    ),
     // §5: a result directory holds exactly one run.
     case(
         "5",
@@ -1460,6 +1480,13 @@ fn fixtures() -> &'static Path {
         std::fs::create_dir(d.join("mine")).unwrap();
         std::fs::write(d.join("mine/keep.txt"), "a user's file").unwrap();
         std::fs::write(d.join("afile"), "a user's file").unwrap();
+        // A criteria set whose flange-angle table is out of order (a
+        // semantic error: the message must name the file, not only the set).
+        let presets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../criteria/src/presets");
+        let dynamic = std::fs::read_to_string(presets.join("rtri-dynamic.toml")).unwrap();
+        assert!(dynamic.contains("from_deg = 60.0"));
+        let unordered = dynamic.replace("from_deg = 60.0", "from_deg = 75.0");
+        std::fs::write(d.join("unordered_set.toml"), unordered).unwrap();
         // Scenarios: the repository's, and copies made too large.
         let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
         for s in ["fig10b.toml", "fig13.toml"] {

@@ -1,0 +1,5 @@
+//! A MATLAB (level 5, v7, v7.3) record through `derail evaluate RECORD.mat --criteria all`
+//! with the options of the first byte (`derail_fuzz::EvaluateOptions`).
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| derail_fuzz::record(data, "record.mat"));

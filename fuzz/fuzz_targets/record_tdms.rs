@@ -1,0 +1,5 @@
+//! A NI TDMS record through `derail evaluate RECORD.tdms --criteria all`
+//! with the options of the first byte (`derail_fuzz::EvaluateOptions`).
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| derail_fuzz::record(data, "record.tdms"));
