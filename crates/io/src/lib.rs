@@ -24,6 +24,7 @@ mod mdf;
 mod memory;
 mod metadata;
 pub mod names;
+mod parquet_footer;
 mod parquet_reader;
 mod parquet_writer;
 mod plan;

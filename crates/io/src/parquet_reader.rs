@@ -44,6 +44,8 @@ impl ParquetReader {
     pub fn open(file: &Path, bytes: Bytes) -> Result<Self, IoError> {
         let meta = ArrowReaderMetadata::load(&bytes, ArrowReaderOptions::new())
             .map_err(|e| corrupt(file, e))?;
+        crate::parquet_footer::check_chunks(meta.metadata(), bytes.len() as u64)
+            .map_err(|e| corrupt(file, e))?;
         let columns = meta
             .schema()
             .fields()

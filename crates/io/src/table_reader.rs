@@ -244,10 +244,18 @@ fn defined(path: &Path, name: &str, row: DataRow, v: f64) -> Result<Option<f64>,
 
 fn parquet_builder(path: &Path) -> Result<ParquetRecordBatchReaderBuilder<std::fs::File>, IoError> {
     let file = std::fs::File::open(path).map_err(|e| IoError::from_io(path, "open", e))?;
-    ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| IoError::CorruptParquet {
+    let corrupt = |detail: String| IoError::CorruptParquet {
         file: path.into(),
-        detail: e.to_string(),
-    })
+        detail,
+    };
+    let len = file
+        .metadata()
+        .map_err(|e| IoError::from_io(path, "open", e))?
+        .len();
+    let builder =
+        ParquetRecordBatchReaderBuilder::try_new(file).map_err(|e| corrupt(e.to_string()))?;
+    crate::parquet_footer::check_chunks(builder.metadata(), len).map_err(corrupt)?;
+    Ok(builder)
 }
 
 fn read_parquet(path: &Path, select: &[(&str, ColumnKind)]) -> Result<Vec<ColumnValues>, IoError> {
