@@ -360,6 +360,61 @@ fn corrupt_mdf4_files_exit_2_with_a_message() {
     }
 }
 
+/// A DZ block whose compressed length is 2^64 - 1 (the end of its stored
+/// bytes wrapped past zero and passed the bounds check; the allocation of
+/// the stored bytes then panicked with "capacity overflow"), with an
+/// original length and a cycle count small enough to pass the other checks.
+#[test]
+fn a_dz_block_with_a_compressed_length_near_2_64_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let huge = corrupted(dir.path(), "mdf_deflate.mf4", "dz_huge", |b| {
+        let u64_at = |b: &[u8], at: usize| u64::from_le_bytes(b[at..at + 8].try_into().unwrap());
+        let dz = find(b, b"##DZ") + 24; // DZ has no links: its data section
+        let cg = find(b, b"##CG");
+        let cg_data = cg + 24 + 8 * u64_at(b, cg + 16) as usize;
+        // One record: the group's data bytes and invalidation bytes
+        // (cg_data_bytes, cg_inval_bytes, MDF 4.2 section 6.14).
+        let u32_at = |at: usize| u64::from(u32::from_le_bytes(b[at..at + 4].try_into().unwrap()));
+        let record = u32_at(cg_data + 24) + u32_at(cg_data + 28);
+        b[dz + 8..dz + 16].copy_from_slice(&record.to_le_bytes());
+        b[dz + 16..dz + 24].copy_from_slice(&u64::MAX.to_le_bytes());
+        b[cg_data + 8..cg_data + 16].copy_from_slice(&1u64.to_le_bytes());
+    });
+    refused(
+        &huge,
+        &[],
+        &[
+            "dz_huge.mf4",
+            "DZ says 18446744073709551615 compressed bytes",
+        ],
+    );
+}
+
+/// A TDMS raw data index giving a channel 2^61 values of 8 bytes: the
+/// chunk size wrapped to the other channels' bytes, passed the bounds check
+/// and the allocation of 2^61 samples panicked ("capacity overflow").
+#[test]
+fn a_tdms_value_count_whose_bytes_overflow_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let huge = corrupted(dir.path(), "tdms_contiguous.tdms", "count_huge", |b| {
+        // The first channel's raw data index: length 20, type tdsTypeDoubleFloat
+        // (10), dimension 1, then the number of values (u64).
+        let index = [20u32, 10, 1].map(u32::to_le_bytes).concat();
+        let count = find(b, &index) + index.len();
+        assert_eq!(&b[count..count + 8], &400u64.to_le_bytes());
+        b[count..count + 8].copy_from_slice(&(1u64 << 61).to_le_bytes());
+    });
+    refused(
+        &huge,
+        &[],
+        &[
+            "count_huge.tdms",
+            "truncated or corrupt TDMS file",
+            "more values than any file can hold",
+        ],
+    );
+}
+
 #[test]
 fn corrupt_tdms_and_mat_files_exit_2_with_a_message() {
     let dir = tempfile::tempdir().unwrap();

@@ -153,13 +153,20 @@ impl BlockReader<'_> {
                 ),
             ));
         }
-        if body + 24 + stored_len > block + len {
+        // Checked: a stored length near 2^64 wrapped the sum and passed
+        // (then the allocation of the stored bytes panicked).
+        let end = (body + 24).checked_add(stored_len);
+        if end.is_none_or(|end| end > block + len) {
             return Err(self.corrupt(
                 block,
                 format!("DZ says {stored_len} compressed bytes, the block holds fewer"),
             ));
         }
-        if org_len > stored_len.saturating_mul(MAX_INFLATE_RATIO) + 64 {
+        if org_len
+            > stored_len
+                .saturating_mul(MAX_INFLATE_RATIO)
+                .saturating_add(64)
+        {
             return Err(self.corrupt(
                 block,
                 format!("DZ claims {org_len} bytes from {stored_len} compressed bytes, more than deflate can hold"),

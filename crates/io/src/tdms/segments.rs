@@ -345,7 +345,14 @@ fn place_raw(
     if with_data.is_empty() {
         return Ok(());
     }
-    let chunk: u64 = with_data.iter().map(|(_, i, s)| i.count * s).sum();
+    // Checked: a count near 2^61 wrapped the chunk size, passed the check
+    // below and made a channel of 2^61 samples (its allocation panicked).
+    let chunk = with_data
+        .iter()
+        .try_fold(0u64, |sum, (_, i, s)| {
+            i.count.checked_mul(*s)?.checked_add(sum)
+        })
+        .ok_or_else(|| "the raw data index gives more values than any file can hold".to_string())?;
     let total = end - start;
     let chunks = total / chunk;
     if chunks == 0 {
