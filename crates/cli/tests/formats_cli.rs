@@ -415,6 +415,28 @@ fn a_tdms_value_count_whose_bytes_overflow_is_refused() {
     );
 }
 
+/// A MAT v7.3 dataset whose HDF5 dataspace claims 2^40 values (the first
+/// 400, a u64 in the dataspace message of the first dataset, rewritten):
+/// `hdf5-pure` allocated 8 TiB for it and the run aborted.
+#[test]
+fn a_mat_v73_dataset_claiming_2_40_values_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let huge = corrupted(dir.path(), "mat_v73.mat", "v73_huge", |b| {
+        let at = find(b, &400u64.to_le_bytes());
+        b[at..at + 8].copy_from_slice(&(1u64 << 40).to_le_bytes());
+    });
+    refused(
+        &huge,
+        &[],
+        &[
+            "v73_huge.mat",
+            "truncated or corrupt MAT file",
+            "1099511627776 values of 8 bytes",
+            "even compressed",
+        ],
+    );
+}
+
 #[test]
 fn corrupt_tdms_and_mat_files_exit_2_with_a_message() {
     let dir = tempfile::tempdir().unwrap();

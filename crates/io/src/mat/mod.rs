@@ -203,7 +203,8 @@ impl MatReader {
         let mut var = 0;
         for name in root.datasets().map_err(h5)? {
             let d = root.dataset(&name).map_err(h5)?;
-            if let Some(n) = v73_vector(&d) {
+            if let Some((n, bytes)) = v73_vector(&d) {
+                check_v73_length(&src, &format!("/{name}"), n, bytes)?;
                 r.vars.push(name.clone());
                 r.names.push(name.clone());
                 r.columns.push(Column {
@@ -226,7 +227,8 @@ impl MatReader {
             }
             r.vars.push(g.clone());
             for f in group.datasets().map_err(h5)? {
-                if let Some(n) = group.dataset(&f).ok().as_ref().and_then(v73_vector) {
+                if let Some((n, bytes)) = group.dataset(&f).ok().as_ref().and_then(v73_vector) {
+                    check_v73_length(&src, &format!("/{g}/{f}"), n, bytes)?;
                     r.names.push(f.clone());
                     r.columns.push(Column {
                         name: f.clone(),
@@ -287,18 +289,42 @@ fn attr_text(v: &hdf5_pure::AttrValue) -> Option<String> {
     }
 }
 
-/// The length of a numeric vector dataset (MATLAB class of a number).
-fn v73_vector(d: &hdf5_pure::Dataset) -> Option<u64> {
+/// The length of a numeric vector dataset (MATLAB class of a number) and
+/// the bytes of one of its values.
+fn v73_vector(d: &hdf5_pure::Dataset) -> Option<(u64, u64)> {
     let class = d.attrs().ok()?.get("MATLAB_class").and_then(attr_text)?;
-    let numeric = [
-        "double", "single", "int8", "uint8", "int16", "uint16", "int32", "uint32", "int64",
-        "uint64",
-    ];
-    if !numeric.contains(&class.as_str()) {
-        return None;
-    }
+    let bytes = match class.as_str() {
+        "double" | "int64" | "uint64" => 8,
+        "single" | "int32" | "uint32" => 4,
+        "int16" | "uint16" => 2,
+        "int8" | "uint8" => 1,
+        _ => return None,
+    };
     let shape = d.shape().ok()?;
-    (shape.iter().filter(|&&s| s > 1).count() <= 1).then(|| shape.iter().product())
+    (shape.iter().filter(|&&s| s > 1).count() <= 1)
+        .then(|| (shape.iter().fold(1u64, |n, &s| n.saturating_mul(s)), bytes))
+}
+
+/// Deflate's largest expansion, 1032:1 (RFC 1951), as for v5 variables.
+const MAX_INFLATE_RATIO: u64 = 1032;
+
+/// A v7.3 vector claims no more values than the file can hold, even
+/// deflated: `hdf5-pure` allocates the claimed shape before it reads, and
+/// a dataspace of 2^40 values aborted the run out of memory (found by
+/// fuzzing, `docs/validation.md`, "Fuzzing").
+fn check_v73_length(src: &FileSource, path: &str, n: u64, bytes: u64) -> Result<(), IoError> {
+    let most = src.len().saturating_mul(MAX_INFLATE_RATIO);
+    if n.saturating_mul(bytes) > most {
+        return Err(corrupt(
+            src,
+            format!(
+                "v7.3 (HDF5) {path}: {n} values of {bytes} bytes, more than the file of {} bytes \
+                 can hold even compressed",
+                src.len()
+            ),
+        ));
+    }
+    Ok(())
 }
 
 impl RecordReader for MatReader {

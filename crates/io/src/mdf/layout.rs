@@ -94,7 +94,8 @@ impl Layout {
                 ));
             }
             Invalidation::Bit {
-                byte: (data_bytes + inval_bit / 8) as usize,
+                // In usize: two u32 fields from the file may sum past u32.
+                byte: data_bytes as usize + (inval_bit / 8) as usize,
                 mask: 1 << (inval_bit % 8),
             }
         } else {
@@ -250,5 +251,15 @@ mod tests {
         rec[8] = 1 << 3;
         assert!(l.is_invalid(&rec));
         assert!(Layout::new(0, 4, 0, 0, 64, 2, 9, 8, 1).is_err());
+        // The invalidation byte past 2^32: data bytes and bit position are
+        // u32 in the file, their sum is not (it overflowed u32 before).
+        let l = Layout::new(0, 4, 0, 0, 64, 2, 8 * 16, u32::MAX - 8, 17).unwrap();
+        assert_eq!(
+            l.invalid,
+            Invalidation::Bit {
+                byte: u32::MAX as usize + 8,
+                mask: 1
+            }
+        );
     }
 }
