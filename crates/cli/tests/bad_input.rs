@@ -1482,7 +1482,7 @@ fn fixtures() -> &'static Path {
         std::fs::write(d.join("afile"), "a user's file").unwrap();
         // A criteria set whose flange-angle table is out of order (a
         // semantic error: the message must name the file, not only the set).
-        let presets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../criteria/src/presets");
+        let presets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../criteria/src/sets/presets");
         let dynamic = std::fs::read_to_string(presets.join("rtri-dynamic.toml")).unwrap();
         assert!(dynamic.contains("from_deg = 60.0"));
         let unordered = dynamic.replace("from_deg = 60.0", "from_deg = 75.0");
