@@ -4,8 +4,9 @@
 //! measured wheel load (N against kN), and a time axis that makes the
 //! running speed impossible for a railway vehicle (ms against s, mm against
 //! m, km/h against m/s), a record too short for a criterion's window or
-//! duration limit, and samples too far apart to resolve a duration limit
-//! (1 Hz data for a 15 ms rule). Each is printed on stderr and listed in
+//! duration limit, samples too far apart to resolve a duration limit
+//! (1 Hz data for a 15 ms rule), and a default rise column (`Z1L`) that was
+//! not read for want of a unit. Each is printed on stderr and listed in
 //! summary.json's `warnings`; the evaluation itself is unchanged.
 
 use crate::numbers::readable;
@@ -26,6 +27,7 @@ const MAX_SPEED_M_S: f64 = 170.0;
 /// order.
 pub fn record_warnings(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
     let mut out = unused_force_columns(record, loaded);
+    out.extend(unread_rise_columns(record, loaded));
     out.extend(load_factor(loaded));
     out.extend(speed(loaded));
     out
@@ -68,6 +70,29 @@ fn unread_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
         .map(|c| c.trim())
         .filter(|c| !read(c))
         .map(str::to_string)
+        .collect()
+}
+
+/// A default rise column (`Z1L`) of a wheel of the record that was not
+/// read: the file gave no unit for it (CSV; Parquet without derail's
+/// metadata), and a rise in mm is not guessed to be one in m.
+fn unread_rise_columns(record: &Path, loaded: &LoadedRecord) -> Vec<String> {
+    let file = record.display();
+    let unread = unread_columns(record, loaded);
+    loaded
+        .record
+        .wheels
+        .iter()
+        .map(|w| (w.id, derail_criteria::rise_channel(w.id)))
+        .filter(|(_, z)| unread.contains(z) && loaded.record.aux(z).is_none())
+        .map(|(id, z)| {
+            format!(
+                "{file}: column \"{z}\" is the rise of wheel {id} by its name, but the file gives \
+                 no unit for it: it is not read (no rise is reported); give its unit in a \
+                 channel map, rise = {{ column = \"{z}\", unit = \"mm\" }} in wheel {id}'s table \
+                 (docs/channel-map.md)"
+            )
+        })
         .collect()
 }
 

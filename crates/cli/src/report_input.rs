@@ -15,13 +15,14 @@
 mod settings;
 
 use derail_criteria::{
-    ChainResult, Evaluation, FilterUsed, Ratio, Record, Subject, WheelChannels, WheelResult,
-    WindowSpec, WindowValue, axle_sum, derailment_quotient, running_distance,
+    ChainResult, Evaluation, FilterUsed, Ratio, Record, RiseStatistics, Subject, WheelChannels,
+    WheelResult, WheelRise, WindowSpec, WindowValue, axle_sum, derailment_quotient,
+    running_distance,
 };
 use derail_report::decimate::{Blocks, Decimated, Samples, Scaled, blocks_by, decimate_blocks_by};
 use derail_report::{
-    Axis, AxleData, Exceedance, Interval, MeanSeries, Peak, ReportError, ReportInput, Series,
-    SkippedRow, Source, VerdictRow, WheelData,
+    Axis, AxleData, Exceedance, Interval, MeanSeries, Peak, ReportError, ReportInput, RiseData,
+    Series, SkippedRow, Source, VerdictRow, WheelData,
 };
 use rayon::prelude::*;
 use settings::{filter_text, set_description};
@@ -230,7 +231,48 @@ fn wheel<'a>(
         }),
         t0_run,
         yq: Box::new(Ratios(yq)),
+        rise: None,
     })
+}
+
+/// Adds each wheel's rise (`derail_criteria::wheel_rises` of `record`) to
+/// its charts: the record's rise channel in mm, the largest rise and the
+/// climb start.
+pub fn add_rises<'a>(input: &mut ReportInput<'a>, record: &'a Record, rises: &[WheelRise]) {
+    for r in rises {
+        let id = r.wheel.to_string();
+        let (Some(w), Some(aux)) = (
+            input.wheels.iter_mut().find(|w| w.id == id),
+            record.aux(&r.channel),
+        ) else {
+            continue;
+        };
+        w.rise = Some(rise_data(
+            Box::new(Scaled {
+                values: &aux.values,
+                factor: 1e3,
+            }),
+            &r.statistics,
+        ));
+    }
+}
+
+/// A wheel's rise for the report: `z_mm` and the statistics' peak and
+/// climb start in mm.
+pub fn rise_data<'a>(z_mm: Series<'a>, z: &RiseStatistics) -> RiseData<'a> {
+    RiseData {
+        z_mm,
+        peak: Peak {
+            value: z.max_rise_m * 1e3,
+            t: z.max_rise_t_s,
+            s: z.max_rise_s_m,
+        },
+        climb_start: z.climb_start_t_s.map(|t| Peak {
+            value: z.threshold_m * 1e3,
+            t,
+            s: z.climb_start_s_m,
+        }),
+    }
 }
 
 fn mean_series(spec: &WindowSpec, means: &[derail_criteria::WindowMean]) -> MeanSeries {

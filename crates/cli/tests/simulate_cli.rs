@@ -95,6 +95,16 @@ fn simulate_writes_the_record_evaluate_reads_and_the_summary() {
         (t0 - summary["t0_s"].as_f64().unwrap()).abs() < 1e-12,
         "evaluate t0 {t0}"
     );
+    // ... and the rise of the flanging wheel from its rise channel Z1L, as
+    // the simulation's summary has it.
+    let rise = evaluated["rise"].as_array().unwrap();
+    assert_eq!(rise.len(), 2, "Z1L and Z1R: {rise:?}");
+    let z = rise.iter().find(|r| r["wheel"] == "1L").unwrap();
+    assert_eq!(z["channel"], "Z1L");
+    for key in ["max_rise_m", "max_rise_t_s"] {
+        let (a, b) = (z[key].as_f64().unwrap(), summary[key].as_f64().unwrap());
+        assert!((a - b).abs() < 1e-12, "{key}: evaluate {a}, simulate {b}");
+    }
 }
 
 #[test]

@@ -122,6 +122,44 @@ fn simulate_writes_the_record_evaluate_judges_and_the_rise_summary() {
         text.contains("rtri-turnout") && text.contains("4R"),
         "{text:.400}"
     );
+    // Its rise channels give every wheel the simulation's rise statistics
+    // (one definition, derail_criteria::rise_statistics). Distances are the
+    // record's, the leading axle's: equal for axle 1, a constant offset for
+    // the others, so their differences (the climb distance) agree.
+    let rise = verdicts["rise"].as_array().unwrap();
+    assert_eq!(rise.len(), 8);
+    let mut climbed = 0;
+    for w in wheels {
+        let id = w["wheel"].as_str().unwrap();
+        let e = rise.iter().find(|r| r["wheel"] == id).unwrap();
+        let mut keys = vec![
+            "max_rise_m",
+            "max_rise_t_s",
+            "climb_start_t_s",
+            "climb_time_s",
+            "climb_distance_m",
+            "mean_rise_velocity_m_s",
+        ];
+        if id.starts_with('1') {
+            keys.extend(["max_rise_s_m", "climb_start_s_m"]);
+        }
+        for key in keys {
+            match (e[key].as_f64(), w[key].as_f64()) {
+                (Some(a), Some(b)) => {
+                    assert!(
+                        (a - b).abs() <= 1e-9 * (1.0 + b.abs()),
+                        "{id} {key}: {a} against {b}"
+                    )
+                }
+                (a, b) => assert_eq!(a, b, "{id} {key}"),
+            }
+        }
+        climbed += usize::from(w["mean_rise_velocity_m_s"].is_number());
+    }
+    assert!(
+        climbed >= 1,
+        "no wheel climbed: the comparison would be empty"
+    );
 }
 
 #[test]

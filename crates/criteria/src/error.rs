@@ -15,6 +15,15 @@ pub enum CriteriaError {
     /// The record has no samples.
     EmptyRecord,
 
+    #[error("rise channel {channel}: {detail}")]
+    /// A wheel's rise channel (`Z1L`) that cannot be read as a rise.
+    RiseChannel {
+        /// The channel's name.
+        channel: String,
+        /// What is wrong with it.
+        detail: String,
+    },
+
     #[error("the record has no wheel channels")]
     /// The record has no wheel channels.
     NoWheels,

@@ -11,11 +11,25 @@ use crate::formulas::duration::{Run, RunSummary};
 use crate::formulas::filter::{FilterSpec, Sos};
 use crate::formulas::indices::{Ratio, UnloadedThreshold};
 use crate::formulas::position::PositionSource;
+use crate::formulas::rise::RiseStatistics;
 use crate::formulas::unbalance::StaticLoadSource;
 use crate::formulas::window::{WindowMean, WindowSpec, WindowSummary};
 use crate::record::{Side, WheelId};
 use crate::sets::sections::ZoneSections;
 use crate::vehicle::Bogie;
+
+/// The rise of one wheel whose record carries a rise channel
+/// (`formulas/rise.rs` defines the statistics).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct WheelRise {
+    /// The wheel.
+    pub wheel: WheelId,
+    /// The record's channel the rise came from (`Z1L`).
+    pub channel: String,
+    /// Its statistics (\[m\], \[s\], \[m/s\]).
+    #[serde(flatten)]
+    pub statistics: RiseStatistics,
+}
 
 /// A maximum at one sample.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

@@ -87,7 +87,7 @@ pub use error::{CriteriaError, Result, SetsError};
 pub use evaluation::{
     AxleResult, ChainResult, ConfigUsed, Evaluation, Event, FilterUsed, SamplePeak, SetInfo,
     SignalResult, SignalRuns, SignalSubject, Skipped, StaticLoadOrigin, Subject, Unbalance,
-    Verdict, WheelResult, WheelRuns, WheelSeries,
+    Verdict, WheelResult, WheelRise, WheelRuns, WheelSeries,
 };
 pub use formulas::comparison::{Comparison, LimitSense};
 pub use formulas::derived::{
@@ -105,12 +105,13 @@ pub use formulas::limits::{
 };
 pub use formulas::margin::{Threshold, margin_runs};
 pub use formulas::position::PositionSource;
+pub use formulas::rise::{DEFAULT_CLIMB_RISE, RiseStatistics, rise_channel, rise_statistics};
 pub use formulas::statistic::{PercentileMethod, Statistic, ZoneStatistic, percentile};
 pub use formulas::unbalance::{StaticLoadSource, unbalance_ratio};
 pub use formulas::window::{
     Domain, Reducer, WindowMean, WindowPeak, WindowSpec, WindowSummary, WindowValue, sliding_mean,
 };
-pub use pipeline::{EvalConfig, evaluate, evaluate_sets};
+pub use pipeline::{EvalConfig, evaluate, evaluate_sets, wheel_rises};
 pub use record::{AuxChannel, Position, Record, Side, WheelChannels, WheelId};
 pub use sets::criteria_set::{CriteriaSet, builtin_names};
 pub use sets::criterion::{Confidence, Criterion, DurationRule, UnloadedPolicy};

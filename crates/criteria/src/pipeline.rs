@@ -25,10 +25,11 @@ use crate::engine::static_loads::static_unbalance;
 use crate::engine::time_base::running_distance;
 use crate::error::{CriteriaError, Result, SetsError};
 use crate::evaluation::{
-    ChainResult, ConfigUsed, Evaluation, SetInfo, Skipped, Unbalance, Verdict,
+    ChainResult, ConfigUsed, Evaluation, SetInfo, Skipped, Unbalance, Verdict, WheelRise,
 };
 use crate::formulas::indices::UnloadedThreshold;
 use crate::formulas::position::PositionSource;
+use crate::formulas::rise::{rise_channel, rise_statistics};
 use crate::formulas::unbalance::StaticLoadSource;
 use crate::judge::verdict::judge;
 use crate::record::{Record, WheelId};
@@ -276,6 +277,64 @@ fn assemble(
             Vec::new()
         },
     }
+}
+
+/// The rise of every wheel of `record` that has a rise channel (the
+/// auxiliary channel `Z1L` of wheel 1L, in m), for the climb threshold
+/// `threshold` \[m\], wheels in the record's order; distances are the
+/// record's running distance (none without a position channel). A rise
+/// channel of another unit, length or with a value that is not finite is an
+/// error naming it.
+pub fn wheel_rises(record: &Record, threshold: f64) -> Result<Vec<WheelRise>> {
+    if !(threshold.is_finite() && threshold > 0.0) {
+        return Err(CriteriaError::InvalidConfig(format!(
+            "climb rise threshold {threshold} m must be a positive, finite length"
+        )));
+    }
+    let mut out = Vec::new();
+    let mut distance = None;
+    for w in &record.wheels {
+        let channel = rise_channel(w.id);
+        let Some(aux) = record.aux(&channel) else {
+            continue;
+        };
+        let bad = |detail: String| CriteriaError::RiseChannel {
+            channel: channel.clone(),
+            detail,
+        };
+        if aux.unit != "m" {
+            return Err(bad(format!(
+                "unit {:?}: a wheel rise is a length (m)",
+                aux.unit
+            )));
+        }
+        if aux.values.len() != record.len() {
+            return Err(bad(format!(
+                "{} samples, the time base has {}",
+                aux.values.len(),
+                record.len()
+            )));
+        }
+        if let Some(i) = aux.values.iter().position(|z| !z.is_finite()) {
+            return Err(bad(format!(
+                "sample {i}: value {} is not a finite number",
+                aux.values[i]
+            )));
+        }
+        // The running distance once, for the first wheel that needs it.
+        if distance.is_none() {
+            distance = Some(running_distance(record)?.1);
+        }
+        let s = distance.as_ref().and_then(|d| d.as_deref());
+        if let Some(statistics) = rise_statistics(&record.time, s, &aux.values, threshold) {
+            out.push(WheelRise {
+                wheel: w.id,
+                channel,
+                statistics,
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// Lengths, static loads and flange angles of a record (the time base is

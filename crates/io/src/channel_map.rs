@@ -71,6 +71,8 @@ struct RawWheel {
     y: RawForce,
     q: RawForce,
     x: Option<RawForce>,
+    /// The wheel's rise above its rail, a length (`Z1L` in the record).
+    rise: Option<RawColumn>,
     q0: Option<RawQuantity>,
     flange_angle: Option<RawQuantity>,
     static_load: Option<RawQuantity>,
@@ -161,11 +163,10 @@ impl Validator<'_> {
         };
         let defaults = self.defaults(raw.defaults.as_ref())?;
         let wheels = self.wheels(&raw.wheel)?;
-        let aux = raw
-            .aux
-            .iter()
-            .map(|a| self.aux(a))
-            .collect::<Result<Vec<_>, _>>()?;
+        let mut aux = self.rises(&raw.wheel)?;
+        for a in &raw.aux {
+            aux.push(self.aux(a)?);
+        }
         let bogies = self.bogies(&raw.bogie, &wheels)?;
         let plan = Plan {
             source: PlanSource::ChannelMap(self.file.to_path_buf()),
@@ -389,6 +390,27 @@ impl Validator<'_> {
                 format!("wheel #{n}: give either id = \"1L\" or both axle = 1 and side = \"left\""),
             )),
         }
+    }
+
+    /// The `rise` of each wheel table, as the auxiliary channel `Z1L` (m)
+    /// that the evaluation reads as the wheel's rise.
+    fn rises(&self, raw: &[RawWheel]) -> Result<Vec<Binding>, IoError> {
+        let mut out = Vec::new();
+        for (i, w) in raw.iter().enumerate() {
+            if let Some(r) = &w.rise {
+                let id = self.wheel_id(i, w)?;
+                let channel = derail_criteria::rise_channel(id);
+                let what = format!("wheel {id} rise");
+                out.push(Binding {
+                    column: self.column_name(&what, &r.column)?,
+                    unit: self.unit(&what, r.unit.as_deref(), Quantity::Length)?,
+                    sign: 1.0,
+                    unit_from_file: r.unit.is_none(),
+                    channel,
+                });
+            }
+        }
+        Ok(out)
     }
 
     fn aux(&self, a: &RawAux) -> Result<Binding, IoError> {

@@ -13,7 +13,7 @@
 use crate::error::IoError;
 use crate::plan::{Plan, PlanSource};
 use crate::reader::{ColumnInfo, ColumnRequest};
-use crate::units::Unit;
+use crate::units::{Quantity, Unit};
 use std::path::Path;
 
 pub fn apply(
@@ -33,7 +33,9 @@ pub fn apply(
             .map(str::trim)
             .filter(|u| !u.is_empty());
         let parsed = text.and_then(|u| {
-            if is_aux && b.unit_from_file {
+            // An auxiliary channel of the map without a quantity takes any
+            // unit; a wheel rise only a length.
+            if is_aux && b.unit_from_file && b.unit.quantity == Quantity::Dimensionless {
                 Unit::parse_any(u)
             } else {
                 Unit::parse(u, b.unit.quantity)

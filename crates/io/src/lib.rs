@@ -215,12 +215,44 @@ fn plan_requests(
     let meta = FileMetadata::parse(path, reader.metadata())?;
     let mut plan = match &options.channel_map {
         Some(map) => map.plan.clone(),
-        None => default_plan(path, &distinct_names(reader), &meta)?,
+        None => {
+            let mut plan = default_plan(path, &distinct_names(reader), &meta)?;
+            plan.aux.extend(default_rises(reader, &plan));
+            plan
+        }
     };
     plan.select_wheels(path, options.wheels.as_deref())?;
     let (mut requests, infos) = resolve::resolve(path, &plan, reader)?;
     file_units::apply(path, &mut plan, &mut requests, &infos)?;
     Ok((meta, plan, requests, infos))
+}
+
+/// The default rise columns `Z1L` of the plan's wheels whose unit the file
+/// gives (MDF4, TDMS: checked to be a length by `file_units`), unless the
+/// file's metadata already declares them. Where the file gives no unit (CSV,
+/// Parquet without derail's metadata) the column is not read: a rise in mm
+/// read as m would be a factor of 1000, so it needs a channel map
+/// (`docs/channel-map.md`; the CLI warns about such a column).
+fn default_rises(reader: &dyn RecordReader, plan: &Plan) -> Vec<Binding> {
+    let columns = reader.columns();
+    let has_unit = |name: &str| {
+        (0..columns.len()).any(|i| {
+            columns[i] == name
+                && reader
+                    .column_info(i)
+                    .unit
+                    .is_some_and(|u| !u.trim().is_empty())
+        })
+    };
+    plan.wheels
+        .iter()
+        .map(|w| derail_criteria::rise_channel(w.id))
+        .filter(|name| !plan.aux.iter().any(|a| a.channel == *name) && has_unit(name))
+        .map(|name| Binding {
+            unit_from_file: true,
+            ..Binding::si(&name, &name, units::Quantity::Length)
+        })
+        .collect()
 }
 
 /// Column names; in block formats each name once (a name may occur in

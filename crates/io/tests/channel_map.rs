@@ -44,10 +44,10 @@ fn with_map(map: ChannelMap) -> ReadOptions {
 /// A DAQ export matching the documented example: kN, ms, km/h, track-axis
 /// lateral forces on the right wheels.
 const DAQ_CSV: &str = "\
-Zeit_ms,v_kmh,Y_A1_links,Q_A1_links,X_A1_links,Y_A1_rechts,Q_A1_rechts,X_A1_rechts,Y_A2_links,Q_A2_links,Y_A2_rechts,Q_A2_rechts,R_m,z_A1_rechts,comment
-0,72,1.5,60.0,0.1,-2.5,57.0,-0.1,0.5,59.0,-0.25,58.0,600,0.0,a
-10,72,1.6,60.5,0.2,-2.0,56.5,-0.2,0.6,59.5,-0.5,58.5,600,1.5,b
-20,90,1.7,61.0,0.3,3.0,56.0,-0.3,0.7,60.0,0.75,59.0,600,2.5,c
+Zeit_ms,v_kmh,Y_A1_links,Q_A1_links,X_A1_links,Y_A1_rechts,Q_A1_rechts,X_A1_rechts,Y_A2_links,Q_A2_links,Y_A2_rechts,Q_A2_rechts,R_m,z_A1_rechts,gauge_mm,comment
+0,72,1.5,60.0,0.1,-2.5,57.0,-0.1,0.5,59.0,-0.25,58.0,600,0.0,1067,a
+10,72,1.6,60.5,0.2,-2.0,56.5,-0.2,0.6,59.5,-0.5,58.5,600,1.5,1068,b
+20,90,1.7,61.0,0.3,3.0,56.0,-0.3,0.7,60.0,0.75,59.0,600,2.5,1066,c
 ";
 
 #[test]
@@ -79,10 +79,15 @@ fn documented_example_converts_units_and_signs() {
     assert_eq!(w(2, Side::Right).y, vec![250.0, 500.0, -750.0]);
     // Q keeps sign +1.
     assert_eq!(w(1, Side::Right).q[0], 57_000.0);
-    // Auxiliary channels in SI: mm -> m.
-    let z = r.aux("wheel_rise_1R").unwrap();
+    // The wheel's rise becomes its channel Z1R, in SI: mm -> m; so do the
+    // auxiliary channels.
+    let z = r.aux("Z1R").unwrap();
     assert_eq!(z.unit, "m");
     assert_eq!(z.values, vec![0.0, 0.0015, 0.0025]);
+    assert_eq!(
+        r.aux("track_gauge").unwrap().values,
+        vec![1.067, 1.068, 1.066]
+    );
     assert_eq!(r.aux("curve_radius").unwrap().values, vec![600.0; 3]);
     // Static values: wheel table > defaults.
     assert_eq!(w(1, Side::Left).q0, Some(58_800.0));
@@ -366,4 +371,21 @@ fn the_documented_block_format_example_is_a_valid_map() {
     let len = doc[start..].find("```").unwrap();
     let map = map_from(&doc[start..start + len]).unwrap();
     assert_eq!(map.wheels().len(), 1);
+}
+
+#[test]
+fn a_rise_must_be_a_length_and_its_channel_unique() {
+    let wheel = |rise: &str| {
+        format!(
+            "time = {{ column = \"t\" }}\n[[wheel]]\nid = \"1R\"\ny = {{ column = \"y\" }}\nq = {{ column = \"q\" }}\n{rise}"
+        )
+    };
+    let e = map_error(&wheel("rise = { column = \"z\", unit = \"kN\" }"));
+    assert!(e.contains("wheel 1R rise") && e.contains("kN"), "{e}");
+    let e = map_error(&format!(
+        "{}\n[[aux]]\nname = \"Z1R\"\ncolumn = \"z2\"\nunit = \"mm\"\n",
+        wheel("rise = { column = \"z\", unit = \"mm\" }")
+    ));
+    assert!(e.contains("Z1R") && e.contains("twice"), "{e}");
+    assert!(map_from(&wheel("rise = { column = \"z\", unit = \"m\" }")).is_ok());
 }

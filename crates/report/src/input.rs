@@ -163,6 +163,19 @@ pub struct WheelData<'a> {
     pub peak: Option<Peak>,
     /// The run that sets `t0` (an index into `runs`).
     pub t0_run: Option<usize>,
+    /// The wheel's rise above its rail, when the record has a rise channel.
+    pub rise: Option<RiseData<'a>>,
+}
+
+/// A wheel's rise, drawn in a panel under Y/Q.
+#[derive(Debug)]
+pub struct RiseData<'a> {
+    /// Rise z [mm] per sample.
+    pub z_mm: Series<'a>,
+    /// The largest rise [mm] and where.
+    pub peak: Peak,
+    /// The climb start: `value` is the threshold [mm]; `None` without a climb.
+    pub climb_start: Option<Peak>,
 }
 
 /// One axle: the axle sum |Y/Q|_L + |Y/Q|_R per sample.
@@ -212,6 +225,7 @@ impl ReportInput<'_> {
                 ("Y", w.y_kn.len()),
                 ("Q", w.q_kn.len()),
                 ("Y/Q", w.yq.len()),
+                ("rise", w.rise.as_ref().map_or(n, |r| r.z_mm.len())),
             ] {
                 if len != n {
                     return bad(format!(

@@ -16,12 +16,15 @@
 //!   [`chart::TimeChart`] (stacked panels on one abscissa, drawn on any
 //!   plotters backend by [`chart::draw_chart`]) and [`decimate`] (min/max per
 //!   pixel column, every peak kept). See `docs/report.md`.
+//! * [`field_plot`]: the paper's Figs. 5 and 7 over several records
+//!   (`derail report DIR...`).
 
 pub mod chart;
 pub mod climb_plot;
 pub mod contact_plot;
 pub mod decimate;
 mod error;
+pub mod field_plot;
 mod format;
 mod html;
 mod input;
@@ -33,8 +36,8 @@ mod views;
 pub use contact_plot::{ContactMark, PlotError, write_contact_plot};
 pub use error::ReportError;
 pub use input::{
-    Axis, AxleData, Exceedance, Interval, MeanSeries, Peak, ReportInput, Series, SetDescription,
-    SkippedRow, Source, VerdictRow, WheelData,
+    Axis, AxleData, Exceedance, Interval, MeanSeries, Peak, ReportInput, RiseData, Series,
+    SetDescription, SkippedRow, Source, VerdictRow, WheelData,
 };
 pub use output::{PlotFormat, report_html, write_plots, write_report};
 pub use views::{ChartInfo, palette};

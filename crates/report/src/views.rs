@@ -1,5 +1,6 @@
 //! The charts of a report, built from a [`ReportInput`]: per wheel the
-//! stacked Y, Q, Y/Q charts against time and against distance and the zooms
+//! stacked Y, Q, Y/Q charts (and the wheel rise under Y/Q, when the record
+//! has it) against time and against distance and the zooms
 //! on its worst events (the run that sets t0, the peak Y/Q); per axle the
 //! axle sum against time and distance.
 
@@ -36,10 +37,13 @@ pub mod palette {
     pub const Q: RGBColor = RGBColor(34, 139, 34);
     pub const YQ: RGBColor = RGBColor(0, 110, 120);
     pub const MEAN: RGBColor = RGBColor(230, 120, 0);
+    pub const RISE: RGBColor = RGBColor(140, 60, 20);
     /// Every data colour.
-    pub const DATA: [RGBColor; 4] = [Y, Q, YQ, MEAN];
+    pub const DATA: [RGBColor; 5] = [Y, Q, YQ, MEAN, RISE];
 }
-use palette::{MEAN as MEAN_COLOUR, Q as Q_COLOUR, Y as Y_COLOUR, YQ as YQ_COLOUR};
+use palette::{
+    MEAN as MEAN_COLOUR, Q as Q_COLOUR, RISE as RISE_COLOUR, Y as Y_COLOUR, YQ as YQ_COLOUR,
+};
 const LIMIT_COLOURS: [RGBColor; 3] = [
     RGBColor(214, 39, 40),
     RGBColor(150, 30, 110),
@@ -97,6 +101,7 @@ struct WheelView<'a> {
     y: Summarised<'a>,
     q: Summarised<'a>,
     yq: Summarised<'a>,
+    rise: Option<Summarised<'a>>,
     means: Vec<PlacedMean<'a>>,
 }
 
@@ -132,6 +137,7 @@ impl<'a> WheelView<'a> {
             y: Summarised::new(&*wheel.y_kn),
             q: Summarised::new(&*wheel.q_kn),
             yq: Summarised::new(&*wheel.yq),
+            rise: wheel.rise.as_ref().map(|r| Summarised::new(&*r.z_mm)),
             means,
         }
     }
@@ -291,14 +297,48 @@ impl<'a> WheelView<'a> {
                 .collect(),
             y_range: None,
         };
+        let mut panels = vec![y_panel, q_panel, yq_panel];
+        panels.extend(self.rise_panel(axis));
         TimeChart {
             title,
             x_label: x_label(axis),
             x,
             x_range: range,
             size,
-            panels: vec![y_panel, q_panel, yq_panel],
+            panels,
         }
+    }
+
+    /// The rise z under Y/Q, its climb threshold drawn and the climb start
+    /// and the largest rise marked.
+    fn rise_panel(&self, axis: Axis) -> Option<Panel<'_>> {
+        let (rise, z) = (self.wheel.rise.as_ref()?, self.rise.as_ref()?);
+        let mut marks: Vec<Mark> = peak_mark(rise.peak, axis, "max rise").into_iter().collect();
+        let levels = rise
+            .climb_start
+            .map(|c| Level {
+                label: format!("climb from {} mm", num(c.value)),
+                value: c.value,
+                colour: RUN_COLOUR,
+            })
+            .into_iter()
+            .collect();
+        if let Some(c) = rise.climb_start {
+            marks.extend(peak_mark(c, axis, "climb start"));
+        }
+        Some(Panel {
+            y_label: "rise z (mm)".into(),
+            lines: vec![Line {
+                label: "z".into(),
+                x: None,
+                y: Ys::Series(z),
+                colour: RISE_COLOUR,
+                width: 1,
+            }],
+            levels,
+            marks,
+            ..Panel::default()
+        })
     }
 
     fn abscissa(&self, axis: Axis) -> &'a [f64] {

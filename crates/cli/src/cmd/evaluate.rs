@@ -88,6 +88,11 @@ pub struct EvaluateArgs {
     /// (default: one named curvature, radius or curve_radius)
     #[arg(long, value_name = "NAME")]
     pub track_channel: Option<String>,
+    /// The wheel rise [mm] past which a wheel counts as climbing, for the
+    /// rise channels (Z1L, ...): climb start, distance and mean rise
+    /// velocity (the paper's 1 mm; above 0 to 100)
+    #[arg(long, value_name = "MM", default_value_t = 1.0, value_parser = parse_climb_rise)]
+    pub climb_rise: f64,
     /// Format of the derived series in DIR
     #[arg(long, value_enum, default_value_t = SeriesFormat::Parquet)]
     pub series: SeriesFormat,
@@ -133,6 +138,10 @@ fn parse_fraction(s: &str) -> Result<f64, String> {
             "`{s}` is out of range: a fraction of Q0 must be from 0 to below 1"
         )),
     }
+}
+
+fn parse_climb_rise(s: &str) -> Result<f64, String> {
+    crate::numbers::in_range(s, 0.0, 100.0, true, "a climb rise in mm")
 }
 
 fn parse_newtons(s: &str) -> Result<f64, String> {
@@ -346,8 +355,11 @@ pub fn run_in(
         .transpose()?;
     let evaluated = Instant::now();
     let evaluations = evaluate_all(&loaded, &sets, &config)?;
+    let rises = derail_criteria::wheel_rises(&loaded.record, args.climb_rise * 1e-3)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", loaded.provenance.file.display()))?;
     let eval_s = evaluated.elapsed().as_secs_f64();
     let run = Run {
+        rises: &rises,
         record: &loaded.record,
         provenance: &loaded.provenance,
         evaluations: &evaluations,

@@ -1,8 +1,11 @@
 //! `derail report DIR`: the self-contained HTML report (and with `--plots`
 //! the same charts as SVG and PNG files) of a results directory written by
 //! `derail evaluate` (`docs/outputs.md`): `summary.json`, `events.csv`,
-//! `series.parquet|csv` and, when present, `smv.parquet|csv`.
+//! `series.parquet|csv` and, when present, `smv.parquet|csv`. Over several
+//! directories, `derail report DIR DIR... --out FILE`: the paper's Figs. 5
+//! and 7 over their records (`report/campaign.rs`).
 
+mod campaign;
 mod summary;
 
 use super::Outcome;
@@ -12,8 +15,8 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use derail_io::table_reader::{ColumnKind, Table, read_table, table_columns};
 use derail_report::{
-    Axis, AxleData, Exceedance, Interval, MeanSeries, Peak, PlotFormat, ReportInput, Source,
-    WheelData, write_plots, write_report,
+    Axis, AxleData, Exceedance, Interval, MeanSeries, Peak, PlotFormat, ReportInput, RiseData,
+    Source, WheelData, write_plots, write_report,
 };
 use serde_json::Value;
 use std::borrow::Cow;
@@ -22,15 +25,19 @@ use summary::{peak, sets, skipped, verdicts};
 
 #[derive(Args)]
 pub struct ReportArgs {
-    /// Results directory of `derail evaluate` (summary.json, events.csv, series.*)
-    dir: PathBuf,
-    /// Where to write the page [default: DIR/report.html]
+    /// Results directory of `derail evaluate` (summary.json, events.csv,
+    /// series.*); several: Figs. 5 and 7 over their records (needs --out)
+    #[arg(required = true, num_args = 1..)]
+    dirs: Vec<PathBuf>,
+    /// Where to write the page [default: DIR/report.html; required with
+    /// several directories]
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
     /// Also write every chart as standalone files into this directory
     #[arg(long, value_name = "DIR")]
     plots: Option<PathBuf>,
-    /// File formats of --plots
+    /// File formats of --plots (Figs. 5 and 7 over several directories are
+    /// SVG only)
     #[arg(long, value_delimiter = ',', default_value = "svg,png")]
     plot_formats: Vec<PlotFormatArg>,
 }
@@ -42,6 +49,10 @@ enum PlotFormatArg {
 }
 
 pub fn run(args: ReportArgs) -> Result<Outcome> {
+    if args.dirs.len() > 1 {
+        return run_campaign(&args);
+    }
+    let dir = &args.dirs[0];
     // The charts directory is checked first and written whole; the page is
     // written under a temporary name and renamed last, so a failure leaves
     // neither (§5 of issue #11).
@@ -50,11 +61,8 @@ pub fn run(args: ReportArgs) -> Result<Outcome> {
         .as_deref()
         .map(|d| Staged::begin(d, "report --plots"))
         .transpose()?;
-    let input = read_results(&args.dir)?;
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| args.dir.join("report.html"));
+    let input = read_results(dir)?;
+    let out = args.out.clone().unwrap_or_else(|| dir.join("report.html"));
     let pending = PendingFile::new(&out);
     let bytes = write_report(&input, &pending.path)
         .with_context(|| format!("writing {}", out.display()))?;
@@ -77,6 +85,58 @@ pub fn run(args: ReportArgs) -> Result<Outcome> {
     eprintln!("wrote {} ({:.1} kB)", out.display(), bytes as f64 / 1e3);
     if let Some(dir) = &args.plots {
         eprintln!("wrote {files} chart files into {}", dir.display());
+    }
+    Ok(Outcome::Pass)
+}
+
+/// Figs. 5 and 7 over several result directories: the page at `--out`
+/// (with both figures inline), and with `--plots DIR` `fig7.svg` and
+/// `fig5.svg` there. Nothing is written when a directory cannot be read.
+fn run_campaign(args: &ReportArgs) -> Result<Outcome> {
+    let Some(out) = &args.out else {
+        bail!(
+            "{} result directories: give --out FILE for the page of Figs. 5 and 7",
+            args.dirs.len()
+        );
+    };
+    let plots = args
+        .plots
+        .as_deref()
+        .map(|d| Staged::begin(d, "report --plots"))
+        .transpose()?;
+    let c = campaign::read(&args.dirs)?;
+    let title = format!("{} records: wheel rise (Figs. 5 and 7)", args.dirs.len());
+    let fig7 = derail_report::field_plot::fig7_svg(&format!("Fig. 7: {title}"), &c.fig7)?;
+    let fig5 = (!c.fig5.is_empty())
+        .then(|| derail_report::field_plot::fig5_svg(&format!("Fig. 5: {title}"), &c.fig5))
+        .transpose()?;
+    if let Some(dir) = &plots {
+        let write = |name: &str, svg: &str| {
+            let p = dir.path().join(name);
+            std::fs::write(&p, svg).with_context(|| format!("cannot write {}", p.display()))
+        };
+        write("fig7.svg", &fig7)?;
+        if let Some(f) = &fig5 {
+            write("fig5.svg", f)?;
+        }
+    }
+    let html = campaign::page(&title, &c, &fig7, fig5.as_deref());
+    let pending = PendingFile::new(out);
+    std::fs::write(&pending.path, &html)
+        .with_context(|| format!("cannot write {}", out.display()))?;
+    if let Some(dir) = plots {
+        dir.commit()?;
+    }
+    pending.commit()?;
+    eprintln!(
+        "wrote {} (Fig. 7: {} points of {} directories; Fig. 5: {} curves)",
+        out.display(),
+        c.fig7.len(),
+        args.dirs.len(),
+        c.fig5.len()
+    );
+    for n in &c.notes {
+        eprintln!("note: {n}");
     }
     Ok(Outcome::Pass)
 }
@@ -159,6 +219,11 @@ pub fn read_results(dir: &Path) -> Result<ReportInput<'static>> {
             .to_string();
         let ctx = WheelContext {
             summary: w,
+            rise: summary["rise"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .find(|r| r["wheel"].as_str() == Some(id.as_str())),
             events: &events,
             means: &means,
         };
@@ -352,6 +417,8 @@ fn means(dir: &Path) -> Result<Vec<(String, MeanSeries)>> {
 
 struct WheelContext<'a> {
     summary: &'a Value,
+    /// The wheel's entry of summary.json's `rise`, when it has one.
+    rise: Option<&'a Value>,
     events: &'a [(String, Exceedance)],
     means: &'a [(String, MeanSeries)],
 }
@@ -428,5 +495,39 @@ fn wheel(
         runs,
         peak: peak(cx.summary, "yq_max"),
         t0_run,
+        rise: rise(series, id, cx.rise)?,
     })
+}
+
+/// The rise of a wheel: the column `Z_<wheel>_m` of the series (m, drawn
+/// in mm) and its summary entry (peak, climb start).
+fn rise(series: &Path, id: &str, summary: Option<&Value>) -> Result<Option<RiseData<'static>>> {
+    let Some(z) = summary else { return Ok(None) };
+    let name = format!("Z_{id}_m");
+    if !table_columns(series)?.contains(&name) {
+        return Ok(None);
+    }
+    let t = read_table(series, &[(&name, ColumnKind::Number)])?;
+    let mm: Vec<f32> = required(&t, &name)?
+        .iter()
+        .map(|v| (v * 1e3) as f32)
+        .collect();
+    let (Some(max), Some(t)) = (z["max_rise_m"].as_f64(), z["max_rise_t_s"].as_f64()) else {
+        return Ok(None);
+    };
+    let mm_peak = Peak {
+        value: max * 1e3,
+        t,
+        s: z["max_rise_s_m"].as_f64(),
+    };
+    let climb_start = z["climb_start_t_s"].as_f64().map(|t| Peak {
+        value: z["threshold_m"].as_f64().unwrap_or(f64::NAN) * 1e3,
+        t,
+        s: z["climb_start_s_m"].as_f64(),
+    });
+    Ok(Some(RiseData {
+        z_mm: Box::new(mm),
+        peak: mm_peak,
+        climb_start,
+    }))
 }

@@ -8,12 +8,13 @@ pub mod comparison;
 pub mod events;
 pub mod report;
 pub mod result_dir;
+pub mod rise;
 pub mod series;
 pub mod summary;
 pub mod table;
 pub mod text;
 
-use derail_criteria::{CriteriaSet, Evaluation, Record};
+use derail_criteria::{CriteriaSet, Evaluation, Record, WheelRise};
 use derail_io::Provenance;
 
 /// Everything a sink may need about one `derail evaluate` run.
@@ -24,6 +25,8 @@ pub struct Run<'a> {
     pub evaluations: &'a [Evaluation],
     /// The sets evaluated, in the same order (their criteria's definitions).
     pub sets: &'a [CriteriaSet],
+    /// The rise of each wheel with a rise channel (`Z1L`), record order.
+    pub rises: &'a [WheelRise],
     /// Plausibility warnings about the input (also printed on stderr).
     pub warnings: &'a [String],
     /// `--strict`: a criterion not judged counts as a failure.

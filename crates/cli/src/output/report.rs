@@ -22,6 +22,7 @@ impl Sink for ReportHtml {
             set.settings
                 .insert(0, ("origin".into(), run.origin(i).describe()));
         }
+        crate::report_input::add_rises(&mut input, run.record, run.rises);
         if let Some(path) = &self.page {
             derail_report::write_report(&input, path)
                 .with_context(|| format!("writing {}", path.display()))?;

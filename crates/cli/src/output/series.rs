@@ -78,6 +78,12 @@ impl Sink for SeriesFiles {
                     .collect(),
             ));
         }
+        // The rise channels (m), for the report's rise panels.
+        for r in run.rises {
+            if let Some(z) = record.aux(&r.channel) {
+                cols.push((format!("Z_{}_m", r.wheel), z.values.clone()));
+            }
+        }
         for a in eval.axles() {
             if let Some(s) = &a.series {
                 cols.push((

@@ -53,6 +53,7 @@ pub fn summary(run: &Run) -> Value {
         "axles": first.map(|e| e.axles().iter().map(axle).collect::<Vec<_>>()).unwrap_or_default(),
         "verdicts": verdicts,
         "skipped": run.evaluations.iter().flat_map(|e| &e.skipped).map(not_judged).collect::<Vec<_>>(),
+        "rise": run.rises.iter().map(super::rise::json).collect::<Vec<_>>(),
         "warnings": run.warnings,
         "sets": run.evaluations.iter().enumerate().map(|(i, e)| set_detail(e, run, i)).collect::<Vec<_>>(),
     })

@@ -172,6 +172,7 @@ impl<W: Write> Sink for TerminalTable<W> {
                 verdicts.row(not_judged_cells(e, s));
             }
         }
+        write!(self.out, "{}", super::rise::table(run))?;
         writeln!(self.out, "\nverdicts")?;
         write!(self.out, "{}", verdicts.render())?;
         if run.evaluations.len() > 1 {

@@ -15,6 +15,8 @@
 //! * `filter.rs`: the Butterworth design and the reference zero-phase
 //!   filter (section 4.2.3);
 //! * `unbalance.rs`: the static wheel load unbalance K (section 3.2);
+//! * `rise.rs`: the wheel rise, climb start, climb distance and mean rise
+//!   velocity (section 3.2.2, Figs. 5 to 7);
 //! * `statistic.rs`: percentiles and the zone statistics of EN 14363;
 //! * `position.rs`: the time base, running distance and sampling rate.
 
@@ -26,6 +28,7 @@ pub(crate) mod indices;
 pub(crate) mod limits;
 pub(crate) mod margin;
 pub(crate) mod position;
+pub(crate) mod rise;
 pub(crate) mod statistic;
 pub(crate) mod unbalance;
 pub(crate) mod window;

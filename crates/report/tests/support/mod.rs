@@ -64,6 +64,7 @@ pub fn input(
             s: Some(20.0 * t(at)),
         }),
         t0_run: Some(0),
+        rise: None,
     };
     ReportInput {
         title: "constructed".into(),

@@ -7,7 +7,7 @@
 //!
 //! | name | unit | meaning |
 //! |---|---|---|
-//! | `rise_1L`, `rise_1R` | m | wheel rise Z: height above the rail less its value at t = 0 ([`super::DynamicModel::wheel_height`]) |
+//! | `Z1L`, `Z1R` | m | wheel rise Z (the rise channels of `derail evaluate`): height above the rail less its value at t = 0 ([`super::DynamicModel::wheel_height`]) |
 //! | `fy` | N | applied lateral force Fy, + toward the left rail |
 //! | `mx` | N m | applied roll moment Mx, + lifting the left wheel |
 //! | `lateral_shift` | m | wheelset lateral shift y, + left |
@@ -17,9 +17,10 @@
 use super::integrate::Trace;
 use derail_criteria::{AuxChannel, Position, Record, Side, WheelChannels, WheelId};
 
-/// The name of the auxiliary rise channel of `side` (`rise_1L`, `rise_1R`).
+/// The name of the auxiliary rise channel of `side` (`Z1L`, `Z1R`): the
+/// default name [`derail_criteria::rise_channel`] reads.
 pub fn rise_channel(side: Side) -> String {
-    format!("rise_1{}", side.letter())
+    derail_criteria::rise_channel(WheelId::new(1, side))
 }
 
 impl Trace {

@@ -22,7 +22,8 @@ use derail_criteria::{AuxChannel, Position, Record, Side, WheelChannels, WheelId
 
 /// The rise channel of wheel `side` of axle `axle` (1-4): `Z1L` .. `Z4R`.
 pub fn rise_channel(axle: usize, side: usize) -> String {
-    format!("Z{axle}{}", if side == 0 { "L" } else { "R" })
+    let side = if side == 0 { Side::Left } else { Side::Right };
+    derail_criteria::rise_channel(WheelId::new(axle as u32, side))
 }
 
 impl Vehicle {

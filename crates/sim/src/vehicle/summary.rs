@@ -36,7 +36,9 @@ pub struct WheelRise {
 }
 
 /// Rise statistics of a series `rise` (m) sampled at `time` (s), with the
-/// wheel's running distance `distance` (m), for `threshold` (m).
+/// wheel's running distance `distance` (m), for `threshold` (m): the
+/// criteria core's definition ([`derail_criteria::rise_statistics`]), which
+/// `derail evaluate` applies to the record's rise channels too.
 pub fn rise_statistics(
     wheel: &str,
     time: &[f64],
@@ -45,51 +47,18 @@ pub fn rise_statistics(
     threshold: f64,
     derailed: bool,
 ) -> WheelRise {
-    let (i_max, max) =
-        rise.iter()
-            .copied()
-            .enumerate()
-            .fold(
-                (0, f64::NEG_INFINITY),
-                |b, (i, z)| if z > b.1 { (i, z) } else { b },
-            );
-    let at = |i: usize| {
-        (
-            time.get(i).copied().unwrap_or(f64::NAN),
-            distance.get(i).copied().unwrap_or(f64::NAN),
-        )
-    };
-    let (t_max, s_max) = at(i_max);
-    let start = if max >= threshold {
-        // Last sample below the threshold before the maximum; the crossing
-        // lies between it and the next.
-        match rise[..=i_max].iter().rposition(|&z| z < threshold) {
-            Some(j) => {
-                let u = (threshold - rise[j]) / (rise[j + 1] - rise[j]);
-                Some((
-                    time[j] + u * (time[j + 1] - time[j]),
-                    distance[j] + u * (distance[j + 1] - distance[j]),
-                ))
-            }
-            // Above the threshold from the first sample: starts there.
-            None => Some(at(0)),
-        }
-    } else {
-        None
-    };
-    let climb_time = start.map(|(t, _)| t_max - t);
+    let r = derail_criteria::rise_statistics(time, Some(distance), rise, threshold);
+    let nan = f64::NAN;
     WheelRise {
         wheel: wheel.to_string(),
-        max_rise_m: max,
-        max_rise_t_s: t_max,
-        max_rise_s_m: s_max,
-        climb_start_t_s: start.map(|s| s.0),
-        climb_start_s_m: start.map(|s| s.1),
-        climb_distance_m: start.map(|(_, s)| s_max - s),
-        climb_time_s: climb_time,
-        mean_rise_velocity_m_s: climb_time
-            .filter(|&dt| dt > 0.0)
-            .map(|dt| (max - threshold) / dt),
+        max_rise_m: r.map_or(nan, |r| r.max_rise_m),
+        max_rise_t_s: r.map_or(nan, |r| r.max_rise_t_s),
+        max_rise_s_m: r.and_then(|r| r.max_rise_s_m).unwrap_or(nan),
+        climb_start_t_s: r.and_then(|r| r.climb_start_t_s),
+        climb_start_s_m: r.and_then(|r| r.climb_start_s_m),
+        climb_distance_m: r.and_then(|r| r.climb_distance_m),
+        climb_time_s: r.and_then(|r| r.climb_time_s),
+        mean_rise_velocity_m_s: r.and_then(|r| r.mean_rise_velocity_m_s),
         derailed,
     }
 }
@@ -203,49 +172,5 @@ impl Vehicle {
             },
             eval,
         ))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn rise_statistics_by_hand() {
-        // 1 s samples at 2 m/s from s = -3 m; the rise in mm.
-        let t: Vec<f64> = (0..8).map(f64::from).collect();
-        let s: Vec<f64> = t.iter().map(|t| -3.0 + 2.0 * t).collect();
-        let z: Vec<f64> = [0.0, 0.5, 0.8, 2.0, 4.0, 6.0, 5.0, 0.2]
-            .iter()
-            .map(|mm| mm * 1e-3)
-            .collect();
-        let r = rise_statistics("1R", &t, &s, &z, 1e-3, false);
-        // 1 mm is passed between 0.8 mm at 2 s and 2.0 mm at 3 s: at
-        // 2 + 0.2 / 1.2 s; the maximum, 6 mm, at 5 s.
-        let start = 2.0 + 0.2 / 1.2;
-        assert!((r.climb_start_t_s.unwrap() - start).abs() < 1e-12);
-        assert!((r.climb_start_s_m.unwrap() - (-3.0 + 2.0 * start)).abs() < 1e-12);
-        assert!(
-            (r.max_rise_m - 6e-3).abs() < 1e-15 && r.max_rise_t_s == 5.0 && r.max_rise_s_m == 7.0
-        );
-        assert!((r.climb_time_s.unwrap() - (5.0 - start)).abs() < 1e-12);
-        assert!((r.climb_distance_m.unwrap() - 2.0 * (5.0 - start)).abs() < 1e-12);
-        // z / t: 5 mm gained over 2.8333 s.
-        let v = 5e-3 / (5.0 - start);
-        assert!((r.mean_rise_velocity_m_s.unwrap() - v).abs() < 1e-15);
-        // Below the threshold throughout: no climb.
-        let low = rise_statistics("1L", &t, &s, &[0.9e-3; 8], 1e-3, false);
-        assert!(low.climb_start_t_s.is_none() && low.mean_rise_velocity_m_s.is_none());
-        // Above it from the first sample: the climb starts there.
-        let high = rise_statistics(
-            "2L",
-            &t[..3],
-            &s[..3],
-            &[1.5e-3, 2.5e-3, 3.5e-3],
-            1e-3,
-            false,
-        );
-        assert_eq!(high.climb_start_t_s, Some(0.0));
-        assert!((high.mean_rise_velocity_m_s.unwrap() - 2.5e-3 / 2.0).abs() < 1e-15);
     }
 }
