@@ -10,8 +10,8 @@
 //!   that climbed, from the climb start to the largest rise.
 //!
 //! An axis grows past the paper's range when the data do, so that no point
-//! is hidden. Each record has one colour; the legend's markers are squares,
-//! so a chart's circles are its points.
+//! is hidden. Each record has one colour, listed in a legend beside the
+//! panels (squares, so a chart's circles are its points).
 
 use crate::contact_plot::PlotError;
 use plotters::prelude::*;
@@ -98,12 +98,20 @@ pub fn fig7_svg(title: &str, points: &[Fig7Point]) -> Result<String, PlotError> 
     let z_max = upper(RISE_MAX_MM, points.iter().map(|p| p.rise_mm));
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1000, 800)).into_drawing_area();
+        let size = (1000 + LEGEND_WIDTH, 800);
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).map_err(|e| draw_err(path, e))?;
         let root = root
             .titled(title, ("sans-serif", 18))
             .map_err(|e| draw_err(path, e))?;
-        for (area, (label, x_paper, pick)) in root.split_evenly((2, 2)).iter().zip(panels) {
+        let (plots, side) = root.split_horizontally(1000);
+        let entries: Vec<(String, RGBAColor)> = names
+            .iter()
+            .enumerate()
+            .map(|(k, n)| (n.to_string(), colour(k)))
+            .collect();
+        side_legend(&side, &entries, path)?;
+        for (area, (label, x_paper, pick)) in plots.split_evenly((2, 2)).iter().zip(panels) {
             let x_max = upper(x_paper, points.iter().filter_map(pick));
             let mut chart = ChartBuilder::on(area)
                 .margin(12)
@@ -127,18 +135,15 @@ pub fn fig7_svg(title: &str, points: &[Fig7Point]) -> Result<String, PlotError> 
                     .collect();
                 chart
                     .draw_series(at.iter().map(|&xy| Circle::new(xy, 4, c.filled())))
-                    .map_err(|e| draw_err(path, e))?
-                    .label(name.to_string())
-                    .legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 8, y + 4)], c.filled()));
+                    .map_err(|e| draw_err(path, e))?;
             }
-            legend(&mut chart, path)?;
         }
         root.present().map_err(|e| draw_err(path, e))?;
     }
     Ok(svg)
 }
 
-/// Fig. 5 as SVG text (800 x 600 px): one line per record and wheel that
+/// Fig. 5 as SVG text (800 x 600 px and the legend): one line per record and wheel that
 /// climbed, rise against the distance from its climb start.
 pub fn fig5_svg(title: &str, curves: &[Fig5Curve]) -> Result<String, PlotError> {
     let path = "Fig. 5";
@@ -159,9 +164,19 @@ pub fn fig5_svg(title: &str, curves: &[Fig5Curve]) -> Result<String, PlotError> 
     );
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (800, 600)).into_drawing_area();
+        let size = (800 + LEGEND_WIDTH, 600);
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).map_err(|e| draw_err(path, e))?;
-        let mut chart = ChartBuilder::on(&root)
+        let (plot, side) = root.split_horizontally(800);
+        let entries: Vec<(String, RGBAColor)> = curves
+            .iter()
+            .map(|c| {
+                let k = names.iter().position(|n| *n == c.record).unwrap_or(0);
+                (format!("{} {}", c.record, c.wheel), colour(k))
+            })
+            .collect();
+        side_legend(&side, &entries, path)?;
+        let mut chart = ChartBuilder::on(&plot)
             .caption(title, ("sans-serif", 18))
             .margin(16)
             .x_label_area_size(48)
@@ -181,28 +196,40 @@ pub fn fig5_svg(title: &str, curves: &[Fig5Curve]) -> Result<String, PlotError> 
             let xy = c.distance_m.iter().copied().zip(c.rise_mm.iter().copied());
             chart
                 .draw_series(LineSeries::new(xy, col.stroke_width(2)))
-                .map_err(|e| draw_err(path, e))?
-                .label(format!("{} {}", c.record, c.wheel))
-                .legend(move |(x, y)| Rectangle::new([(x, y - 2), (x + 16, y + 2)], col.filled()));
+                .map_err(|e| draw_err(path, e))?;
         }
-        legend(&mut chart, path)?;
         root.present().map_err(|e| draw_err(path, e))?;
     }
     Ok(svg)
 }
 
-type Axes =
-    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>;
+/// Width of the legend beside the panels (px).
+const LEGEND_WIDTH: u32 = 300;
 
-fn legend<'a, DB: DrawingBackend + 'a>(
-    chart: &mut ChartContext<'a, DB, Axes>,
+/// The legend beside the panels: a square of each colour and its text, one
+/// line each, as many as fit (then how many more).
+fn side_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    entries: &[(String, RGBAColor)],
     path: &str,
 ) -> Result<(), PlotError> {
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
-        .map_err(|e| draw_err(path, e))
+    let line = 16;
+    let fit = (area.dim_in_pixel().1 as usize).saturating_sub(60) / line;
+    for (i, (text, c)) in entries.iter().take(fit).enumerate() {
+        let y = 50 + (i * line) as i32;
+        area.draw(&Rectangle::new([(8, y), (18, y + 10)], c.filled()))
+            .map_err(|e| draw_err(path, e))?;
+        area.draw(&Text::new(text.clone(), (24, y - 1), ("sans-serif", 12)))
+            .map_err(|e| draw_err(path, e))?;
+    }
+    if entries.len() > fit {
+        let more = format!("... and {} more", entries.len() - fit);
+        area.draw(&Text::new(
+            more,
+            (8, 50 + (fit * line) as i32),
+            ("sans-serif", 12),
+        ))
+        .map_err(|e| draw_err(path, e))?;
+    }
+    Ok(())
 }

@@ -30,6 +30,7 @@ pub fn read(dirs: &[PathBuf]) -> Result<Campaign> {
         fig5: Vec::new(),
         notes: Vec::new(),
     };
+    let mut no_climb = 0;
     for dir in dirs {
         let path = dir.join("summary.json");
         let text = std::fs::read_to_string(&path).with_context(|| {
@@ -63,12 +64,15 @@ pub fn read(dirs: &[PathBuf]) -> Result<Campaign> {
             c.fig7.push(point);
             match fig5_curve(dir, &name, wheel, r)? {
                 Some(curve) => c.fig5.push(curve),
-                None => c.notes.push(format!(
-                    "{name} {wheel}: no climb past {} mm with a running distance: not in Fig. 5",
-                    r["threshold_m"].as_f64().unwrap_or(f64::NAN) * 1e3
-                )),
+                None => no_climb += 1,
             }
         }
+    }
+    if no_climb > 0 {
+        c.notes.push(format!(
+            "{no_climb} of the {} wheels with a rise did not climb past the threshold (or have no running distance): not in Fig. 5",
+            c.fig7.len()
+        ));
     }
     if c.fig7.is_empty() {
         bail!(
@@ -79,8 +83,8 @@ pub fn read(dirs: &[PathBuf]) -> Result<Campaign> {
     Ok(c)
 }
 
-/// The wheel's entries in every set of the summary, then the first
-/// value of `key` among them.
+/// The entries of list `list` (`wheels`, `axles`) of every set of the
+/// summary that `hit` selects, in the sets' order.
 fn in_sets<'a>(summary: &'a Value, list: &'a str, hit: impl Fn(&Value) -> bool) -> Vec<&'a Value> {
     summary["sets"]
         .as_array()
