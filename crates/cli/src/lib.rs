@@ -10,6 +10,7 @@
 //! The command line is a library so that the fuzz targets (`fuzz/`) run
 //! exactly the commands a user runs ([`run`]); the binary is [`main`].
 
+mod campaign;
 mod cmd;
 mod numbers;
 mod output;
@@ -100,6 +101,9 @@ where
 
 fn dispatch(command: Command) -> anyhow::Result<Outcome> {
     match command {
+        Command::Evaluate(args) if campaign::inputs::is_campaign(&args.records) => {
+            cmd::campaign::run(args)
+        }
         Command::Evaluate(args) => cmd::evaluate::run(args),
         Command::Limits(args) => cmd::limits::run(args),
         Command::Presets(args) => cmd::presets::run(args),

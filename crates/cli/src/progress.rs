@@ -9,7 +9,7 @@ pub fn bar(len: f64, unit: &str) -> ProgressBar {
     let bar = ProgressBar::new(len.max(0.0) as u64);
     if std::io::stderr().is_terminal() {
         let template =
-            format!("{{bar:40}} {{pos}}/{{len}} {unit}, {{elapsed}} elapsed, ETA {{eta}}");
+            format!("{{bar:40}} {{pos}}/{{len}} {unit}, {{elapsed}} elapsed, ETA {{eta}} {{msg}}");
         if let Ok(style) = ProgressStyle::with_template(&template) {
             bar.set_style(style);
         }

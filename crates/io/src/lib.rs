@@ -42,6 +42,7 @@ mod write;
 
 pub use channel_map::ChannelMap;
 pub use error::{ColumnRef, DataRow, IoError};
+pub use file_source::sha256_streamed as sha256_file;
 pub use format::Format;
 pub use mdf::writer::{MdfChannel, write as write_mdf};
 pub use metadata::FileMetadata;
@@ -50,6 +51,7 @@ pub use provenance::{
 };
 pub use raster::Resampling;
 pub use reader::{ColumnInfo, ColumnRequest, GroupRef, RecordReader};
+pub use source::sha256_hex;
 pub use write::{WriteOptions, write_record, write_table};
 
 use assemble::{FileFacts, assemble};

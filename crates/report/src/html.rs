@@ -15,7 +15,7 @@ pub(crate) struct RenderedChart {
     pub points: usize,
 }
 
-const CSS: &str = "\
+pub(crate) const CSS: &str = "\
 body{font-family:'DejaVu Sans',Arial,sans-serif;margin:0;color:#222;background:#fafafa}\
 main{max-width:1140px;margin:0 auto;padding:12px 18px 40px;background:#fff}\
 h1{font-size:1.5em;margin:.4em 0}h2{font-size:1.2em;border-bottom:1px solid #ccc;margin-top:1.6em}\
@@ -37,7 +37,7 @@ figcaption{font-size:.85em;color:#555;margin-top:2px}\
 /// from the DOM): each chart's data points, counted back from its SVG (the
 /// polylines not in the axis colour `#3C3C3C`, [`crate::chart::AXIS`]), must
 /// equal what the report drew, and the SVG must have an area on the page.
-const SCRIPT: &str = "\
+pub(crate) const SCRIPT: &str = "\
 (function(){var f=document.querySelectorAll('figure[data-chart]'),bad=0;\
 f.forEach(function(c){var n=0;c.querySelectorAll('polyline').forEach(function(p){\
 if(p.getAttribute('stroke')!=='#3C3C3C'){n+=p.points.numberOfItems;}});\

@@ -19,6 +19,7 @@
 //! * [`field_plot`]: the paper's Figs. 5 and 7 over several records
 //!   (`derail report DIR...`).
 
+pub mod campaign;
 pub mod chart;
 pub mod climb_plot;
 pub mod contact_plot;
@@ -33,6 +34,10 @@ pub mod sim_plot;
 mod tables;
 mod views;
 
+pub use campaign::{
+    CampaignInput, CampaignRecord, Cell, CellResult, CriterionColumn, campaign_html,
+    write_campaign_page,
+};
 pub use contact_plot::{ContactMark, PlotError, write_contact_plot};
 pub use error::ReportError;
 pub use input::{

@@ -47,7 +47,7 @@ pub fn run(args: DemoArgs) -> Result<Outcome> {
     );
     println!("{}\n", describe(&truth));
     let mdf_args = EvaluateArgs {
-        record: out.path().join("record.mf4"),
+        records: vec![out.path().join("record.mf4")],
         channels: None,
         criteria: args.criteria.clone(),
         out: None,
@@ -67,9 +67,11 @@ pub fn run(args: DemoArgs) -> Result<Outcome> {
         no_hash: false,
         timings: false,
         strict: false,
+        force: false,
+        jobs: None,
     };
     let eval_args = EvaluateArgs {
-        record,
+        records: vec![record],
         channels: None,
         criteria: args.criteria,
         out: Some(args.out.clone()),
@@ -89,9 +91,11 @@ pub fn run(args: DemoArgs) -> Result<Outcome> {
         no_hash: false,
         timings: false,
         strict: false,
+        force: false,
+        jobs: None,
     };
     let outcome = run_in(&eval_args, Some(&out), Some(&shown))?;
-    write(&spec, &mdf_args.record)?;
+    write(&spec, &mdf_args.records[0])?;
     let shown_mdf = args.out.join("record.mf4");
     println!(
         "\nThe same record as ASAM MDF4, the format DAQs write ({}), evaluated from that file:\n",

@@ -25,8 +25,13 @@ use std::time::Instant;
 #[derive(clap::Args, Debug, Clone)]
 pub struct EvaluateArgs {
     /// The record: .csv, .parquet/.pq, .mf4/.mdf (ASAM MDF4), .tdms (NI TDMS) or
-    /// .mat (MATLAB v5/v7/v7.3); docs/formats.md
-    pub record: PathBuf,
+    /// .mat (MATLAB v5/v7/v7.3); docs/formats.md. Several records, a
+    /// directory of records or a quoted glob ('RUNS/**/*.tdms') make a
+    /// campaign: each record into its own subdirectory of --out, with
+    /// campaign.csv, campaign.parquet, summary.json and index.html
+    /// (docs/outputs.md, "Campaigns")
+    #[arg(value_name = "RECORD", required = true, num_args = 1..)]
+    pub records: Vec<PathBuf>,
     /// Channel map (TOML): column names, units, signs, wheels, static loads
     /// (docs/channel-map.md). Without it the default names apply: time,
     /// distance or speed, Y1L, Q1L, Y1R, ... in newtons
@@ -117,6 +122,14 @@ pub struct EvaluateArgs {
     /// FAIL over the judged verdicts, with the NOT JUDGED count beside it
     #[arg(long)]
     pub strict: bool,
+    /// Campaign: evaluate every record again, also those whose input and
+    /// settings are unchanged since the campaign in --out was written
+    #[arg(long)]
+    pub force: bool,
+    /// Campaign: records evaluated at once (default: the cores; fewer when
+    /// their decoded channels would not fit in the memory available)
+    #[arg(short = 'j', long = "jobs", value_name = "N")]
+    pub jobs: Option<usize>,
 }
 
 /// A static wheel load: a 40 t axle load is 2e5 N per wheel.
@@ -228,7 +241,12 @@ pub fn load_sets_with_origin(names: &[String]) -> Result<Vec<(CriteriaSet, SetOr
     Ok(sets)
 }
 
-pub fn eval_config(args: &EvaluateArgs, loaded: &LoadedRecord, series: bool) -> EvalConfig {
+pub fn eval_config(
+    args: &EvaluateArgs,
+    record: &Path,
+    loaded: &LoadedRecord,
+    series: bool,
+) -> EvalConfig {
     EvalConfig {
         measured_static_loads: loaded.static_loads(),
         unloaded: match (args.unloaded_fraction, args.unloaded_newtons) {
@@ -247,24 +265,28 @@ pub fn eval_config(args: &EvaluateArgs, loaded: &LoadedRecord, series: bool) -> 
         bogies: (!loaded.provenance.bogies.is_empty()).then(|| loaded.provenance.bogies.clone()),
         track_channel: args.track_channel.clone(),
         sections: None,
-        unread_track_columns: crate::plausibility::unread_track_columns(&args.record, loaded),
+        unread_track_columns: crate::plausibility::unread_track_columns(record, loaded),
     }
 }
 
-pub fn read(args: &EvaluateArgs) -> Result<LoadedRecord> {
+/// The reading options of the arguments (the channel map read from its file).
+pub fn read_options(args: &EvaluateArgs) -> Result<ReadOptions> {
     let channel_map = args
         .channels
         .as_deref()
         .map(ChannelMap::from_file)
         .transpose()?;
-    let options = ReadOptions {
+    Ok(ReadOptions {
         channel_map,
         q0: args.q0,
         flange_angle: args.flange_angle.map(f64::to_radians),
         wheels: None,
         skip_sha256: args.no_hash,
-    };
-    Ok(read_record(&args.record, &options)?)
+    })
+}
+
+pub fn read(record: &Path, options: &ReadOptions) -> Result<LoadedRecord> {
+    Ok(read_record(record, options)?)
 }
 
 /// Evaluates every set in one pass per filter setting (`evaluate_sets`).
@@ -334,48 +356,27 @@ pub fn run_in(
     };
     let (sets, origins): (Vec<CriteriaSet>, Vec<SetOrigin>) =
         load_sets_with_origin(&args.criteria)?.into_iter().unzip();
-    let started = Instant::now();
-    // The reader's errors name the file, the channel and the row.
-    let mut loaded = read(args)?;
-    if let Some(shown) = record_as {
-        loaded.provenance.file = shown.to_path_buf();
-    }
-    let read_s = started.elapsed().as_secs_f64();
-    let mut warnings = crate::plausibility::record_warnings(&args.record, &loaded);
-    warnings.extend(crate::plausibility::set_warnings(&loaded, &sets));
-    for w in &warnings {
+    let options = read_options(args)?;
+    let record = args
+        .records
+        .first()
+        .context("derail evaluate needs a record")?;
+    let done = evaluate_record(
+        args,
+        (&sets, &origins),
+        &options,
+        record,
+        out.map(Staged::path),
+        plots.as_ref().map(PlotsDir::path),
+        record_as,
+    )?;
+    for w in &done.warnings {
         eprintln!("warning: {w}");
-    }
-    let want_series = args.out.is_some() && args.series != SeriesFormat::None;
-    let mut config = eval_config(args, &loaded, want_series);
-    config.sections = args
-        .sections
-        .as_deref()
-        .map(crate::track_sections::read_sections)
-        .transpose()?;
-    let evaluated = Instant::now();
-    let evaluations = evaluate_all(&loaded, &sets, &config)?;
-    let rises = derail_criteria::wheel_rises(&loaded.record, args.climb_rise * 1e-3)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", loaded.provenance.file.display()))?;
-    let eval_s = evaluated.elapsed().as_secs_f64();
-    let run = Run {
-        rises: &rises,
-        record: &loaded.record,
-        provenance: &loaded.provenance,
-        evaluations: &evaluations,
-        sets: &sets,
-        warnings: &warnings,
-        strict: args.strict,
-        origins: &origins,
-    };
-    let written = Instant::now();
-    if let Some(dir) = out {
-        let plots_path = plots.as_ref().map(PlotsDir::path);
-        write_dir(dir.path(), plots_path, args, &run)?;
     }
     if let Some(PlotsDir::Own(p)) = plots {
         p.commit()?;
     }
+    let run = done.run(&sets, &origins, args.strict);
     if args.json {
         println!(
             "{}",
@@ -388,18 +389,115 @@ pub fn run_in(
         .write(&run)?;
     }
     if args.timings {
+        let t = &done.timings;
         eprintln!(
-            "timings: read {read_s:.3} s, evaluate {eval_s:.3} s, write {:.3} s, total {:.3} s ({} samples x {} wheels)",
-            written.elapsed().as_secs_f64(),
-            started.elapsed().as_secs_f64(),
-            loaded.record.len(),
-            loaded.record.wheels.len()
+            "timings: read {:.3} s, evaluate {:.3} s, write {:.3} s, total {:.3} s ({} samples x {} wheels)",
+            t.read_s,
+            t.evaluate_s,
+            t.write_s,
+            t.read_s + t.evaluate_s + t.write_s,
+            done.loaded.record.len(),
+            done.loaded.record.wheels.len()
         );
     }
     Ok(match run.result() {
         RunResult::Pass => Outcome::Pass,
         RunResult::Fail => Outcome::Fail,
         RunResult::NotJudged => Outcome::NotJudged,
+    })
+}
+
+/// One record read, evaluated and (into `dir`) written.
+pub struct Evaluated {
+    pub loaded: LoadedRecord,
+    pub evaluations: Vec<Evaluation>,
+    /// Each wheel's rise statistics, from its rise channel (issue #15 §3).
+    pub rises: Vec<derail_criteria::WheelRise>,
+    /// The plausibility warnings about the input (not yet printed).
+    pub warnings: Vec<String>,
+    pub timings: Timings,
+}
+
+/// Seconds spent in each step of one record.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Timings {
+    pub read_s: f64,
+    pub evaluate_s: f64,
+    pub write_s: f64,
+}
+
+impl Evaluated {
+    /// The run as the sinks see it.
+    pub fn run<'a>(
+        &'a self,
+        sets: &'a [CriteriaSet],
+        origins: &'a [SetOrigin],
+        strict: bool,
+    ) -> Run<'a> {
+        Run {
+            rises: &self.rises,
+            record: &self.loaded.record,
+            provenance: &self.loaded.provenance,
+            evaluations: &self.evaluations,
+            sets,
+            warnings: &self.warnings,
+            strict,
+            origins,
+        }
+    }
+}
+
+/// Reads `record`, evaluates it against `sets` and writes its result files
+/// into `dir` (and the charts into `plots`), printing nothing: what one
+/// `derail evaluate` and each record of a campaign do.
+pub fn evaluate_record(
+    args: &EvaluateArgs,
+    (sets, origins): (&[CriteriaSet], &[SetOrigin]),
+    options: &ReadOptions,
+    record: &Path,
+    dir: Option<&Path>,
+    plots: Option<&Path>,
+    record_as: Option<&Path>,
+) -> Result<Evaluated> {
+    let started = Instant::now();
+    // The reader's errors name the file, the channel and the row.
+    let mut loaded = read(record, options)?;
+    if let Some(shown) = record_as {
+        loaded.provenance.file = shown.to_path_buf();
+    }
+    let read_s = started.elapsed().as_secs_f64();
+    let mut warnings = crate::plausibility::record_warnings(record, &loaded);
+    warnings.extend(crate::plausibility::set_warnings(&loaded, sets));
+    let want_series = dir.is_some() && (args.series != SeriesFormat::None || args.report);
+    let mut config = eval_config(args, record, &loaded, want_series);
+    config.sections = args
+        .sections
+        .as_deref()
+        .map(crate::track_sections::read_sections)
+        .transpose()?;
+    let evaluated = Instant::now();
+    let evaluations = evaluate_all(&loaded, sets, &config)?;
+    let rises = derail_criteria::wheel_rises(&loaded.record, args.climb_rise * 1e-3)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", loaded.provenance.file.display()))?;
+    let evaluate_s = evaluated.elapsed().as_secs_f64();
+    let done = Evaluated {
+        loaded,
+        evaluations,
+        rises,
+        warnings,
+        timings: Timings::default(),
+    };
+    let written = Instant::now();
+    if let Some(dir) = dir {
+        write_dir(dir, plots, args, &done.run(sets, origins, args.strict))?;
+    }
+    Ok(Evaluated {
+        timings: Timings {
+            read_s,
+            evaluate_s,
+            write_s: written.elapsed().as_secs_f64(),
+        },
+        ..done
     })
 }
 

@@ -1,5 +1,6 @@
 //! One module per subcommand.
 
+pub mod campaign;
 pub mod climb_limit;
 pub mod contact;
 pub mod demo;
@@ -26,6 +27,9 @@ pub enum Outcome {
     /// No criterion could be judged at all (exit 3): neither a pass nor a
     /// failure of the vehicle, and not bad input either.
     NotJudged,
+    /// The command wrote its results, but some of its inputs could not be
+    /// read (a campaign's unreadable records; exit 2).
+    Incomplete,
 }
 
 impl Outcome {
@@ -34,6 +38,7 @@ impl Outcome {
             Outcome::Pass => ExitCode::SUCCESS,
             Outcome::Fail => ExitCode::from(1),
             Outcome::NotJudged => ExitCode::from(3),
+            Outcome::Incomplete => ExitCode::from(2),
         }
     }
 }
