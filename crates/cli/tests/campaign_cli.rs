@@ -238,7 +238,7 @@ fn a_rerun_skips_unchanged_records_and_force_evaluates_them_again() {
         "{first}"
     );
     let csv1 = fs::read(out.join("campaign.csv")).unwrap();
-    let series1 = fs::read(out.join("run01/series.parquet")).unwrap();
+    let summary1 = fs::read(out.join("run01/summary.json")).unwrap();
 
     let (code, again, _) = campaign(dir, &out, &[]);
     assert_eq!(code, 2, "the unread record is tried again and fails again");
@@ -247,7 +247,7 @@ fn a_rerun_skips_unchanged_records_and_force_evaluates_them_again() {
         "{again}"
     );
     assert_eq!(fs::read(out.join("campaign.csv")).unwrap(), csv1);
-    assert_eq!(fs::read(out.join("run01/series.parquet")).unwrap(), series1);
+    assert_eq!(fs::read(out.join("run01/summary.json")).unwrap(), summary1);
     let s = read_json(&out.join("summary.json"));
     assert_eq!(s["records_unchanged"], 2);
 

@@ -223,9 +223,24 @@ fn evaluate_recovers_the_planted_features() {
             .count()
             >= 2
     );
-    // The series files exist, the smv grid comes from the 2 m / 0.5 m window.
-    assert!(case.out.join("series.parquet").is_file());
-    assert!(case.out.join("smv.parquet").is_file());
+    // The default run writes no series (issue #13 §4); --series parquet
+    // writes them, the smv grid from the 2 m / 0.5 m window.
+    assert!(!case.out.join("series.parquet").exists());
+    assert!(!case.out.join("smv.parquet").exists());
+    let with = case.out.with_file_name("with-series");
+    let o = derail(&[
+        "evaluate",
+        case.record.to_str().unwrap(),
+        "--criteria",
+        "rtri-dynamic,rtri-turnout",
+        "--series",
+        "parquet",
+        "--out",
+        with.to_str().unwrap(),
+    ]);
+    assert!(o.status.code().is_some_and(|c| c < 2));
+    assert!(with.join("series.parquet").is_file());
+    assert!(with.join("smv.parquet").is_file());
 }
 
 #[test]

@@ -338,6 +338,9 @@ fn the_report_marks_every_verdict_with_its_confidence() {
         "--out",
         out.to_str().unwrap(),
         "--report",
+        // `derail report DIR` draws from the written series.
+        "--series",
+        "parquet",
     ]);
     evaluated(&o);
     let again = dir.path().join("again.html");

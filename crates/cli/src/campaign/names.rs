@@ -120,6 +120,7 @@ mod tests {
             ["a_run01.mf4", "b_run01.mf4", "x"]
         );
         assert_eq!(names(&["a b/summary.json.csv"]), ["summary.json-record"]);
-        assert_eq!(names(&["x/r.csv", "x/r.csv"]), ["r.csv", "r.csv-2"]);
+        // The same path twice (never given by `inputs.rs`): a counter.
+        assert_eq!(names(&["x/r.csv", "x/r.csv"]), ["x_r.csv", "x_r.csv-2"]);
     }
 }

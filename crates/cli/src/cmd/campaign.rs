@@ -54,9 +54,14 @@ struct Progress {
 }
 
 pub fn run(args: EvaluateArgs) -> Result<Outcome> {
-    let out = args.out.clone().context(
-        "several records, a directory or a pattern make a campaign, which needs --out DIR",
-    )?;
+    let Some(out) = args.out.clone() else {
+        let what = match args.records.as_slice() {
+            [one] if one.is_dir() => format!("{}: is a directory, which makes", one.display()),
+            [one] => format!("{}: is a pattern, which makes", one.display()),
+            _ => "several records make".into(),
+        };
+        bail!("{what} a campaign; a campaign needs --out DIR for its results");
+    };
     if args.json {
         bail!("--json prints one record's summary; a campaign writes DIR/summary.json");
     }

@@ -98,8 +98,11 @@ pub struct EvaluateArgs {
     /// velocity (the paper's 1 mm; above 0 to 100)
     #[arg(long, value_name = "MM", default_value_t = 1.0, value_parser = parse_climb_rise)]
     pub climb_rise: f64,
-    /// Format of the derived series in DIR
-    #[arg(long, value_enum, default_value_t = SeriesFormat::Parquet)]
+    /// Also write the derived per-sample series into DIR (series.*, smv.*)
+    /// in this format. Default none: on a long record they cost more time
+    /// and disk than the evaluation and its input (docs/outputs.md); the
+    /// report draws its charts from memory without them
+    #[arg(long, value_enum, default_value_t = SeriesFormat::None)]
     pub series: SeriesFormat,
     /// Also write DIR/report.html (self-contained HTML report)
     #[arg(long, requires = "out")]
