@@ -114,14 +114,9 @@ pub fn campaign_html(input: &CampaignInput) -> Result<String, ReportError> {
     };
     let _ = write!(
         h,
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
-         <meta name=\"viewport\" content=\"width=device-width,initial-scale=1\">\
-         <title>derail campaign: {title}</title><style>{CSS}{CAMPAIGN_CSS}</style></head>\n<body><main>\n\
-         <h1>{title} <span class=\"verdict {class}\">{word}</span></h1>\n\
-         <p class=\"facts\">{n} records, criteria sets {sets}; {unread} could not be read. \
+        "<p class=\"facts\">{n} records, criteria sets {sets}; {unread} could not be read. \
          Each cell is the record's governing verdict on the criterion (its worst subject): \
          value / limit and where.</p>\n",
-        title = esc(&input.title),
         n = input.records.len(),
         sets = esc(&input.sets),
         unread = input.records.iter().filter(|r| r.error.is_some()).count(),

@@ -7,10 +7,12 @@
 
 use std::sync::{Condvar, Mutex};
 
-/// Peak memory of one record's evaluation per byte of its decoded channels:
-/// measured on a 5-minute, 8-wheel, 5 kHz Parquet record with the default
-/// outputs (docs/performance.md, "Campaigns"), rounded up.
-pub const PEAK_PER_DECODED: f64 = 2.0;
+/// Peak memory of one record's evaluation per byte of its decoded channels,
+/// measured on a 5-minute, 8-wheel, 5 kHz record with the default outputs
+/// (228 MB decoded; docs/outputs.md, "What a default run costs"): 464 MB
+/// resident for Parquet (2.03x: the memory-mapped file's pages count) and
+/// 260 MB for MDF4 (1.14x), rounded up from the larger.
+pub const PEAK_PER_DECODED: f64 = 2.1;
 
 /// Bytes a CSV record decodes to per byte of file, at most: a cell is at
 /// least one digit and a separator (2 bytes) and decodes to an `f64` (8).

@@ -294,6 +294,7 @@ fn one_record(ctx: &Shared, path: &Path, name: &str) -> Entry {
         entry.rows = rows(name, &done.evaluations);
         Ok(())
     })();
+    release_freed_memory();
     if let Err(e) = result {
         std::fs::remove_dir_all(&dir).ok();
         entry.status = Status::Failed;
@@ -303,6 +304,18 @@ fn one_record(ctx: &Shared, path: &Path, name: &str) -> Entry {
     }
     entry.seconds = started.elapsed().as_secs_f64();
     entry
+}
+
+/// Hands the heap a record freed back to the system. glibc keeps freed
+/// memory in each thread's arena, so without this the process's resident
+/// size would grow past what the records it holds need (measured: 1.34 GB
+/// for two 5-minute records at once, each 0.46 GB alone).
+fn release_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only returns free pages of the heap to the system.
+    unsafe {
+        libc::malloc_trim(0);
+    }
 }
 
 /// Carries the record over from the earlier campaign when its input and
