@@ -114,9 +114,17 @@ pub fn campaign_html(input: &CampaignInput) -> Result<String, ReportError> {
     };
     let _ = write!(
         h,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <meta name=\"viewport\" content=\"width=device-width,initial-scale=1\">\
+         <title>derail campaign: {title}</title><style>{CSS}{CAMPAIGN_CSS}</style></head>\n<body><main>\n\
+         <h1>{title} <span class=\"verdict {class}\">{word}</span></h1>\n",
+        title = esc(&input.title),
+    );
+    let _ = writeln!(
+        h,
         "<p class=\"facts\">{n} records, criteria sets {sets}; {unread} could not be read. \
          Each cell is the record's governing verdict on the criterion (its worst subject): \
-         value / limit and where.</p>\n",
+         value / limit and where.</p>",
         n = input.records.len(),
         sets = esc(&input.sets),
         unread = input.records.iter().filter(|r| r.error.is_some()).count(),
@@ -252,6 +260,9 @@ fn unreadable(h: &mut String, input: &CampaignInput) {
     h.push_str("</table></section>\n");
 }
 
+/// A record on a criterion's chart: abscissa, value, limit, name, utilisation.
+type Point<'a> = (f64, Option<f64>, Option<f64>, &'a str, Option<f64>);
+
 /// One criterion's values against the record (its place in the table) or
 /// against speed; criteria judged on no record get a sentence instead.
 fn chart(
@@ -260,7 +271,7 @@ fn chart(
     i: usize,
     col: &CriterionColumn,
 ) -> Result<(), ReportError> {
-    let mut points: Vec<(f64, Option<f64>, Option<f64>, &str, Option<f64>)> = Vec::new();
+    let mut points: Vec<Point> = Vec::new();
     let judged: Vec<&CampaignRecord> = input
         .records
         .iter()
