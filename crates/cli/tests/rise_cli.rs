@@ -79,6 +79,9 @@ fn evaluate_reports_the_rise_worked_out_by_hand() {
         s(&map),
         "--out",
         s(&out),
+        // `derail report DIR` below redraws from the written series.
+        "--series",
+        "parquet",
         "--report",
     ]);
     assert_ne!(
@@ -233,6 +236,8 @@ fn report_over_several_directories_draws_figs_5_and_7() {
             s(&map),
             "--criteria",
             "rtri-turnout",
+            "--series",
+            "parquet",
             "--out",
             s(&out),
         ]);
