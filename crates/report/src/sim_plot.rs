@@ -52,6 +52,16 @@ fn draw_err(path: &Path, e: impl std::fmt::Display) -> PlotError {
     }
 }
 
+/// A white SVG canvas of `size` px at `path`: where each sweep chart starts.
+fn white_svg(
+    path: &Path,
+    size: (u32, u32),
+) -> Result<DrawingArea<SVGBackend<'_>, Shift>, PlotError> {
+    let root = SVGBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| draw_err(path, e))?;
+    Ok(root)
+}
+
 /// Spans with Q = 0 (the wheel lifted), from sample to sample.
 fn unloaded_bands(t: &[f64], q: &[f64]) -> Vec<Band> {
     let mut out = Vec::new();
@@ -202,8 +212,7 @@ pub fn write_fig11_plot(path: &Path, title: &str, points: &[Fig11Point]) -> Resu
             what: "no case to plot",
         });
     }
-    let root = SVGBackend::new(path, (800, 700)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| draw_err(path, e))?;
+    let root = white_svg(path, (800, 700))?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 18))
         .margin(16)
@@ -293,8 +302,7 @@ pub fn write_fig13_plot(path: &Path, title: &str, points: &[Fig13Point]) -> Resu
         .fold(0.0, f64::max)
         .max(0.01)
         * 1.15;
-    let root = SVGBackend::new(path, (800, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| draw_err(path, e))?;
+    let root = white_svg(path, (800, 600))?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 18))
         .margin(16)
@@ -370,8 +378,7 @@ pub fn write_fig6_plot(path: &Path, title: &str, points: &[Fig6Point]) -> Result
             what: "no case ran",
         });
     }
-    let root = SVGBackend::new(path, (800, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| draw_err(path, e))?;
+    let root = white_svg(path, (800, 600))?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 18))
         .margin(16)
